@@ -1,0 +1,1 @@
+namespace gf { int scenarios_placeholder_symbol = 0; }

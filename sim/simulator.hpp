@@ -1,0 +1,55 @@
+// The simulator: one run of a MuJoCo world with the robot driving a route, producing a single
+// time-ordered stream of measurements (the estimator's input types) plus ground truth.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "estimator/types/calibration.hpp"
+#include "estimator/types/measurements.hpp"
+#include "sim/sim_config.hpp"
+
+namespace gf::sim {
+
+/// Ground truth of the robot body at one physics step.
+struct TruthSample {
+  TimeNs t_ns = 0;
+  Pose T_w_b;                                       // body pose in world
+  Eigen::Vector3d v_w = Eigen::Vector3d::Zero();    // body linear velocity in world, m/s
+  Eigen::Vector3d omega_b = Eigen::Vector3d::Zero();// body angular velocity in body, rad/s
+};
+
+/// What was injected and when (true start and end, seconds on the scenario clock).
+struct FaultEvent {
+  std::string type;
+  double start_s = 0, end_s = 0;
+};
+
+class Simulator {
+ public:
+  /// Loads the world + robot, creates the renderer (throws std::runtime_error with a clear
+  /// message when EGL or the model is unavailable).
+  explicit Simulator(const SimConfig& cfg);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  /// Advance until at least one measurement is due; appends them in time order.
+  /// Returns false once the scenario duration is reached (nothing appended).
+  bool next(std::vector<Measurement>& out);
+
+  /// Calibration as a user of the real robot would have it (nominal values, written with the
+  /// dataset).
+  const Calibration& calibration() const;
+  /// Ground truth so far, at physics rate.
+  const std::vector<TruthSample>& truth() const;
+  const std::vector<FaultEvent>& faultTimeline() const;
+  double time() const;  // s
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace gf::sim

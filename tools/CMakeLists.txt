@@ -1,0 +1,5 @@
+file(GLOB GF_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(groundfusion ${GF_CLI_SOURCES})
+target_include_directories(groundfusion PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(groundfusion PRIVATE gf_scenarios CLI11::CLI11)
+install(TARGETS groundfusion RUNTIME DESTINATION bin)

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Install every Debian bookworm package the build, tests and reports need, then configure
+# and build in build/. Idempotent: re-running only installs what is missing and rebuilds.
+# Usage: tools/setup.sh [--no-build] [--build-type Release|Debug|RelWithDebInfo] [--sanitize]
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build_type=Release
+do_build=1
+sanitize=OFF
+build_dir="$here/build"
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --no-build) do_build=0 ;;
+    --build-type) build_type="$2"; shift ;;
+    --sanitize) sanitize=ON; build_dir="$here/build-asan" ;;
+    -h|--help) sed -n '2,5p' "$0"; exit 0 ;;
+    *) echo "setup.sh: unknown option '$1'" >&2; exit 2 ;;
+  esac
+  shift
+done
+
+packages=(
+  build-essential cmake pkg-config git
+  libmujoco-dev libceres-dev libeigen3-dev libopencv-dev libgeographiclib-dev
+  libegl-dev libegl-mesa0 libgl-dev libgl1-mesa-dri libopengl-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
+  rtklib python3-numpy python3-matplotlib
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup.sh: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+if [ "$do_build" = 1 ]; then
+  jobs=$(nproc)
+  cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" \
+        -DGF_WERROR=ON -DGF_SANITIZE="$sanitize"
+  cmake --build "$build_dir" -j "$jobs"
+fi
