@@ -20,7 +20,7 @@ while [ $# -gt 0 ]; do
 done
 
 packages=(
-  build-essential cmake pkg-config git
+  build-essential cmake ninja-build pkg-config git
   libmujoco-dev libceres-dev libeigen3-dev libopencv-dev libgeographiclib-dev
   libegl-dev libegl-mesa0 libgl-dev libgl1-mesa-dri libopengl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
@@ -40,7 +40,7 @@ fi
 
 if [ "$do_build" = 1 ]; then
   jobs=$(nproc)
-  cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" \
+  cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" \
         -DGF_WERROR=ON -DGF_SANITIZE="$sanitize"
   cmake --build "$build_dir" -j "$jobs"
 fi

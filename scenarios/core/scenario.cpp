@@ -1,0 +1,111 @@
+#include "scenarios/core/scenario.hpp"
+
+#include <filesystem>
+
+#include "scenarios/core/data_paths.hpp"
+#include "scenarios/core/scenario_parse.hpp"
+
+namespace gf {
+namespace fs = std::filesystem;
+
+const std::vector<std::string>& knownFaultTypes() {
+  // The fault catalogue (issue #4); the simulator rejects the ones it does not implement yet.
+  static const std::vector<std::string> types = {
+      "wheel_slip", "suspension", "carpet_pull", "occlusion", "darkness", "motion_blur",
+      "people", "gnss_blockage", "gnss_few_sats", "gnss_nlos"};
+  return types;
+}
+
+namespace {
+
+/// Deep-merge `over` into `base` (maps merge key by key; anything else replaces).
+void mergeInto(YAML::Node base, const YAML::Node& over) {
+  for (const auto& kv : over) {
+    const std::string k = kv.first.as<std::string>();
+    if (kv.second.IsMap() && base[k] && base[k].IsMap()) {
+      mergeInto(base[k], kv.second);
+    } else {
+      base[k] = kv.second;
+    }
+  }
+}
+
+std::string resolveWorld(StrictMap& top, const std::string& world) {
+  const fs::path p = fs::path(assetPath("worlds")) / (world + ".xml");
+  if (!fs::exists(p)) {
+    std::string names;
+    for (const auto& e : fs::directory_iterator(assetPath("worlds")))
+      if (e.path().extension() == ".xml") names += (names.empty() ? "" : ", ") + e.path().stem().string();
+    top.fail(top.node()["world"], "key 'world': no world '" + world + "' (" + p.string() +
+                                      "); available: " + names);
+  }
+  return p.string();
+}
+
+void parseEstimator(StrictMap m, Scenario& s) {
+  s.estimator_config = "config/estimator.yaml";
+  m.get("config", s.estimator_config);
+  if (m.has("set")) {
+    StrictMap set = m.child("set");
+    for (const auto& kv : set.node()) {
+      const std::string k = kv.first.as<std::string>();
+      if (!kv.second.IsScalar()) set.fail(kv.second, "key 'estimator.set." + k + "': expected a scalar");
+      s.estimator_overrides.push_back(k + "=" + kv.second.Scalar());
+      set.raw(k);
+    }
+    set.finish();
+  }
+  if (m.has("baselines")) {
+    const YAML::Node l = m.raw("baselines");
+    if (!l.IsSequence()) m.fail(l, "key 'estimator.baselines': expected a list of names");
+    for (const auto& n : l) s.baselines.push_back(n.as<std::string>());
+  }
+  m.finish();
+}
+
+void parseTop(StrictMap& top, Scenario& s) {
+  top.require("name", s.name);
+  top.get("description", s.description);
+  top.require("world", s.world);
+  top.getInRange("duration", s.sim.duration_s, 0.1, 36000);
+  int seed = 1;
+  top.getInRange("seed", seed, 0, 2147483647);
+  s.sim.seed = static_cast<std::uint64_t>(seed);
+  top.get("gating", s.gating);
+  top.get("gating_reason", s.gating_reason);
+  if (!s.gating && s.gating_reason.empty())
+    top.fail(top.node()["gating"], "key 'gating' is false: expected 'gating_reason' (measured value and why)");
+  if (top.has("quick")) top.raw("quick");  // already merged when --quick
+  s.sim.world_path = resolveWorld(top, s.world);
+  s.sim.robot_path = assetPath("robot/robot.xml");
+  detail::parseRobot(top.child("robot"), s.sim.start);
+  detail::parseRoute(top.child("route"), s.sim.route, s.sim.duration_s);
+  detail::parseSensors(top.child("sensors"), s.sim);
+  if (top.has("faults")) detail::parseFaults(top.raw("faults"), s.file, s.sim.duration_s, s.sim.faults);
+  parseEstimator(top.child("estimator"), s);
+  detail::parseChecks(top.child("checks"), s.checks);
+  top.finish();
+}
+
+}  // namespace
+
+Scenario loadScenario(const std::string& path, bool quick, const std::vector<std::string>& overrides) {
+  YAML::Node root = loadYamlFile(path);
+  Scenario s;
+  s.file = path;
+  s.quick = quick;
+  if (quick && root["quick"]) {
+    if (!root["quick"].IsMap()) throw InputError(where(path, root["quick"]) + "key 'quick': expected a map");
+    const YAML::Node q = YAML::Clone(root["quick"]);
+    mergeInto(root, q);
+  }
+  for (const auto& o : overrides) applyOverride(root, o);
+  StrictMap top(root, path);
+  parseTop(top, s);
+  if (s.sim.route.waypoints.empty() && s.sim.route.commands.empty())
+    top.fail(root, "key 'route': expected at least one waypoint or command");
+  s.effective = YAML::Clone(root);
+  return s;
+}
+
+}  // namespace gf

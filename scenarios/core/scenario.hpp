@@ -1,0 +1,63 @@
+// A scenario: world, route, sensors, faults, estimator configuration and the checks that must
+// hold. Loaded strictly from YAML (format: scenarios/README.md).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "sim/sim_config.hpp"
+
+namespace gf {
+
+struct AccuracyCheck {
+  bool enabled = false;
+  double ate_rmse_max = -1;    // m; < 0: not checked
+  double drift_pct_max = -1;   // final position error as % of distance; < 0: not checked
+  double rpe_1m_max = -1;      // RPE translation RMSE over 1 m segments, m; < 0: not checked
+  std::string align = "se3";   // se3 | sim3 | posyaw | none
+};
+
+struct InitCheck {
+  std::string mode;            // expected init mode ("" = any)
+  double time_max_s = -1;      // initialization time bound, s; < 0: not checked
+};
+
+struct BaselineCheck {
+  std::vector<std::string> must_beat;  // baseline names the full system must beat on ATE
+  double tolerance = 0.0;              // relative slack: ate <= (1 + tol) * baseline ate
+};
+
+struct Checks {
+  AccuracyCheck accuracy;
+  InitCheck init;
+  BaselineCheck baselines;
+};
+
+struct Scenario {
+  std::string file;            // where it was loaded from
+  std::string name;
+  std::string description;
+  std::string world;           // world name: assets/worlds/<world>.xml
+  bool gating = true;          // false: reported but not gating CI
+  std::string gating_reason;   // required when gating is false: measured value and why
+  bool quick = false;          // the --quick variant was applied
+  sim::SimConfig sim;          // world/robot paths resolved, duration, seed, route, sensors, faults
+  std::string estimator_config;               // path (relative to assets/ or absolute)
+  std::vector<std::string> estimator_overrides;  // "key=value"
+  std::vector<std::string> baselines;         // baselines to run on the same data
+  Checks checks;
+  YAML::Node effective;        // the YAML actually used (after quick + --set), for the run folder
+};
+
+/// Loads and validates a scenario. `quick` merges the file's `quick:` section over the rest;
+/// `overrides` ("a.b=value", applied last) may address any key, e.g. checks.accuracy.ate_rmse_max.
+/// Throws InputError with file:line, key and what was expected.
+Scenario loadScenario(const std::string& path, bool quick = false,
+                      const std::vector<std::string>& overrides = {});
+
+/// The fault types the simulator knows (validation happens before anything runs).
+const std::vector<std::string>& knownFaultTypes();
+
+}  // namespace gf

@@ -1,0 +1,159 @@
+#include <algorithm>
+
+#include "scenarios/core/scenario_parse.hpp"
+
+namespace gf::detail {
+namespace {
+
+void checkWindow(StrictMap& m, const YAML::Node& at, double start, double end, double duration,
+                 const std::string& what) {
+  if (!(start >= 0 && end > start && end <= duration + 1e-9))
+    m.fail(at, what + ": expected 0 <= start < end <= duration (" + std::to_string(duration) +
+                   " s), got start " + std::to_string(start) + ", end " + std::to_string(end));
+}
+
+}  // namespace
+
+void parseRobot(StrictMap m, sim::StartPose& out) {
+  m.get("x", out.x);
+  m.get("y", out.y);
+  m.getInRange("yaw_deg", out.yaw_deg, -360, 360);
+  m.finish();
+}
+
+void parseRoute(StrictMap m, sim::RouteConfig& out, double duration_s) {
+  m.get("loop", out.loop);
+  m.getInRange("lookahead_m", out.lookahead_m, 0.05, 10);
+  m.getInRange("max_accel", out.max_accel, 0.01, 10);
+  if (m.has("waypoints")) {
+    const YAML::Node wps = m.raw("waypoints");
+    if (!wps.IsSequence()) m.fail(wps, "key 'route.waypoints': expected a list");
+    for (std::size_t i = 0; i < wps.size(); ++i) {
+      StrictMap w(wps[i], m.file(), "route.waypoints[" + std::to_string(i) + "]");
+      sim::Waypoint wp;
+      w.require("x", wp.x);
+      w.require("y", wp.y);
+      w.getInRange("speed", wp.speed_mps, 0.0, 3.0);
+      w.getInRange("stop", wp.stop_s, 0.0, 1e6);
+      w.finish();
+      out.waypoints.push_back(wp);
+    }
+  }
+  if (m.has("commands")) {
+    const YAML::Node cmds = m.raw("commands");
+    if (!cmds.IsSequence()) m.fail(cmds, "key 'route.commands': expected a list");
+    for (std::size_t i = 0; i < cmds.size(); ++i) {
+      StrictMap c(cmds[i], m.file(), "route.commands[" + std::to_string(i) + "]");
+      sim::VelocityCommand vc;
+      c.require("start", vc.start_s);
+      c.require("end", vc.end_s);
+      c.getInRange("v", vc.v_mps, -3.0, 3.0);
+      c.getInRange("omega", vc.omega_radps, -6.0, 6.0);
+      c.finish();
+      checkWindow(c, cmds[i], vc.start_s, vc.end_s, duration_s, "route.commands[" + std::to_string(i) + "]");
+      out.commands.push_back(vc);
+    }
+  }
+  m.finish();
+}
+
+void parseSensors(StrictMap m, sim::SimConfig& out) {
+  StrictMap cam = m.child("camera");
+  auto& c = out.camera;
+  cam.get("enabled", c.enabled);
+  cam.getInRange("width", c.width, 16, 4096);
+  cam.getInRange("height", c.height, 16, 4096);
+  cam.getInRange("rate_hz", c.rate_hz, 0.1, 120);
+  cam.getInRange("depth_min_m", c.depth_min_m, 0.0, 100);
+  cam.getInRange("depth_max_m", c.depth_max_m, 0.01, 100);
+  cam.getInRange("depth_noise_coeff", c.depth_noise_coeff, 0.0, 1.0);
+  cam.get("depth_edge_dropout", c.depth_edge_dropout);
+  cam.getInRange("rgb_noise_std", c.rgb_noise_std, 0.0, 100);
+  cam.getInRange("exposure_gain", c.exposure_gain, 0.0, 100);
+  cam.finish();
+  StrictMap imu = m.child("imu");
+  auto& i = out.imu;
+  imu.get("enabled", i.enabled);
+  imu.getInRange("rate_hz", i.rate_hz, 10, 2000);
+  imu.getInRange("acc_n", i.acc_n, 0, 10);
+  imu.getInRange("gyr_n", i.gyr_n, 0, 10);
+  imu.getInRange("acc_w", i.acc_w, 0, 10);
+  imu.getInRange("gyr_w", i.gyr_w, 0, 10);
+  imu.getInRange("acc_bias_init", i.acc_bias_init, 0, 10);
+  imu.getInRange("gyr_bias_init", i.gyr_bias_init, 0, 10);
+  imu.getInRange("lowpass_hz", i.lowpass_hz, 1, 1000);
+  imu.finish();
+  StrictMap wh = m.child("wheel");
+  auto& w = out.wheel;
+  wh.get("enabled", w.enabled);
+  wh.getInRange("rate_hz", w.rate_hz, 1, 1000);
+  wh.getInRange("ticks_per_rev", w.ticks_per_rev, 1, 1 << 24);
+  wh.getInRange("radius_error", w.radius_error, -0.5, 0.5);
+  wh.getInRange("track_error", w.track_error, -0.5, 0.5);
+  wh.getInRange("v_noise_std", w.v_noise_std, 0, 10);
+  wh.getInRange("omega_noise_std", w.omega_noise_std, 0, 10);
+  wh.finish();
+  m.finish();
+  if (c.depth_min_m >= c.depth_max_m)
+    cam.fail(cam.node(), "sensors.camera: expected depth_min_m < depth_max_m");
+}
+
+void parseFaults(const YAML::Node& list, const std::string& file, double duration_s,
+                 std::vector<sim::FaultSpec>& out) {
+  if (!list.IsSequence()) throw InputError(where(file, list) + "key 'faults': expected a list");
+  const auto& known = knownFaultTypes();
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const std::string path = "faults[" + std::to_string(k) + "]";
+    StrictMap f(list[k], file, path);
+    sim::FaultSpec spec;
+    f.require("type", spec.type);
+    if (std::find(known.begin(), known.end(), spec.type) == known.end()) {
+      std::string names;
+      for (const auto& n : known) names += (names.empty() ? "" : ", ") + n;
+      f.fail(list[k]["type"], "key '" + path + ".type': unknown fault type '" + spec.type +
+                                  "', expected one of: " + names);
+    }
+    f.require("start", spec.start_s);
+    f.require("end", spec.end_s);
+    checkWindow(f, list[k], spec.start_s, spec.end_s, duration_s, path);
+    for (const auto& kv : list[k]) {
+      const std::string key = kv.first.as<std::string>();
+      if (key == "type" || key == "start" || key == "end") continue;
+      double v = 0;
+      f.require(key, v);
+      spec.params[key] = v;
+    }
+    f.finish();
+    out.push_back(spec);
+  }
+}
+
+void parseChecks(StrictMap m, Checks& out) {
+  if (m.has("accuracy")) {
+    StrictMap a = m.child("accuracy");
+    out.accuracy.enabled = true;
+    a.getInRange("ate_rmse_max", out.accuracy.ate_rmse_max, 0.0, 1e6);
+    a.getInRange("drift_pct_max", out.accuracy.drift_pct_max, 0.0, 1e6);
+    a.getInRange("rpe_1m_max", out.accuracy.rpe_1m_max, 0.0, 1e6);
+    a.get("align", out.accuracy.align);
+    const auto& al = out.accuracy.align;
+    if (al != "se3" && al != "sim3" && al != "posyaw" && al != "none")
+      a.fail(a.node()["align"], "key 'checks.accuracy.align': expected se3, sim3, posyaw or none");
+    a.finish();
+  }
+  StrictMap in = m.child("init");
+  in.get("mode", out.init.mode);
+  in.getInRange("time_max_s", out.init.time_max_s, 0.0, 1e6);
+  in.finish();
+  StrictMap b = m.child("baselines");
+  if (b.has("must_beat")) {
+    const YAML::Node l = b.raw("must_beat");
+    if (!l.IsSequence()) b.fail(l, "key 'checks.baselines.must_beat': expected a list of names");
+    for (const auto& n : l) out.baselines.must_beat.push_back(n.as<std::string>());
+  }
+  b.getInRange("tolerance", out.baselines.tolerance, 0.0, 10.0);
+  b.finish();
+  m.finish();
+}
+
+}  // namespace gf::detail

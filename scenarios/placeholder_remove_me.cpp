@@ -1,1 +1,0 @@
-namespace gf { int scenarios_placeholder_symbol = 0; }
