@@ -25,3 +25,23 @@ foreach(d ${GF_TEST_DIRS})
   target_compile_definitions(${name} PRIVATE GF_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}")
   gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 120)
 endforeach()
+
+# Scenario tests: the quick variant of every gating scenario (label `scenario`, default CI);
+# full-size versions under label `scenario_full`. A scenario with `gating: false` is run only
+# by `groundfusion suite` (its summary shows the result).
+file(GLOB GF_SCENARIO_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
+foreach(f ${GF_SCENARIO_FILES})
+  get_filename_component(sname ${f} NAME_WE)
+  file(STRINGS ${f} gating_line REGEX "^gating:[ ]*false")
+  if(gating_line)
+    continue()
+  endif()
+  add_test(NAME scenario.${sname}.quick
+           COMMAND groundfusion run ${f} --quick --out ${CMAKE_BINARY_DIR}/runs/${sname}-quick)
+  set_tests_properties(scenario.${sname}.quick PROPERTIES LABELS scenario TIMEOUT 1200
+                       ENVIRONMENT "GF_DATA_DIR=${CMAKE_SOURCE_DIR}")
+  add_test(NAME scenario.${sname}.full
+           COMMAND groundfusion run ${f} --out ${CMAKE_BINARY_DIR}/runs/${sname})
+  set_tests_properties(scenario.${sname}.full PROPERTIES LABELS scenario_full TIMEOUT 3600
+                       ENVIRONMENT "GF_DATA_DIR=${CMAKE_SOURCE_DIR}")
+endforeach()
