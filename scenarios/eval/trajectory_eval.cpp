@@ -1,0 +1,96 @@
+#include "scenarios/eval/trajectory_eval.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "estimator/io/strict_yaml.hpp"
+#include "scenarios/eval/association.hpp"
+
+namespace gf::eval {
+namespace {
+
+void checkPositive(double v, const std::string& what) {
+  if (!(std::isfinite(v) && v > 0.0))
+    throw InputError("evaluation option " + what + ": expected a positive number, got " +
+                     std::to_string(v));
+}
+
+void checkOptions(const EvalOptions& o) {
+  checkPositive(o.max_dt, "max_dt");
+  for (double d : o.rpe_distances) checkPositive(d, "rpe_distances");
+  for (double d : o.rpe_deltas_s) checkPositive(d, "rpe_deltas_s");
+  checkPositive(o.rpe_rel_tol, "rpe_rel_tol");
+}
+
+std::string span(const std::vector<StampedPose>& t) {
+  if (t.empty()) return "[empty]";
+  std::ostringstream s;
+  s.precision(12);
+  s << "[" << t.front().t << ", " << t.back().t << "] s";
+  return s.str();
+}
+
+void checkOverlap(const Association& a, const std::vector<StampedPose>& gt,
+                  const std::vector<StampedPose>& est, double max_dt) {
+  if (a.est.size() >= 3) return;
+  std::ostringstream s;
+  s << "no overlap: only " << a.est.size() << " of " << est.size()
+    << " estimate poses have a ground-truth pose within max_dt = " << max_dt
+    << " s (need at least 3); ground truth spans " << span(gt) << ", estimate spans " << span(est);
+  throw InputError(s.str());
+}
+
+std::vector<Eigen::Vector3d> positions(const std::vector<StampedPose>& t) {
+  std::vector<Eigen::Vector3d> p;
+  p.reserve(t.size());
+  for (const auto& sp : t) p.push_back(sp.T.p);
+  return p;
+}
+
+/// ATE translation and rotation errors, per matched pose.
+void absoluteErrors(EvalResult& r) {
+  std::vector<double> et, er;
+  for (std::size_t i = 0; i < r.gt_matched.size(); ++i) {
+    const Pose& g = r.gt_matched[i].T;
+    const Pose& e = r.est_aligned[i].T;
+    et.push_back((g.p - e.p).norm());
+    er.push_back(rotationAngleDeg(g.q.conjugate() * e.q));
+  }
+  r.ate_trans_m = computeStats(std::move(et));
+  r.ate_rot_deg = computeStats(std::move(er));
+}
+
+}  // namespace
+
+EvalResult evaluate(const std::vector<StampedPose>& gt, const std::vector<StampedPose>& est,
+                    const EvalOptions& options) {
+  checkOptions(options);
+  Association a = associate(gt, est, options.max_dt);
+  checkOverlap(a, gt, est, options.max_dt);
+
+  EvalResult r;
+  r.options = options;
+  r.gt_poses = gt.size();
+  r.est_poses = est.size();
+  r.matched = a.est.size();
+  r.interpolated = a.interpolated;
+  r.gt_length_m = cumulativeDistance(gt).back();
+  r.matched_length_m = cumulativeDistance(a.gt).back();
+  r.matched_duration_s = a.est.back().t - a.est.front().t;
+
+  r.alignment = align(positions(a.est), positions(a.gt), options.align);
+  r.gt_matched = std::move(a.gt);
+  r.est_aligned.reserve(a.est.size());
+  for (const auto& e : a.est) r.est_aligned.push_back({e.t, r.alignment.apply(e.T)});
+  absoluteErrors(r);
+
+  for (double d : options.rpe_distances)
+    r.rpe.push_back(relativePoseError(r.gt_matched, r.est_aligned, RpeUnit::Metres, d,
+                                      options.rpe_pairing, options.rpe_rel_tol));
+  for (double d : options.rpe_deltas_s)
+    r.rpe.push_back(relativePoseError(r.gt_matched, r.est_aligned, RpeUnit::Seconds, d,
+                                      options.rpe_pairing, options.rpe_rel_tol));
+  return r;
+}
+
+}  // namespace gf::eval

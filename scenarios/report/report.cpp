@@ -1,0 +1,80 @@
+#include "scenarios/report/report.hpp"
+
+#include <filesystem>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "estimator/io/atomic_file.hpp"
+#include "scenarios/report/plots.hpp"
+
+namespace gf {
+namespace {
+
+const int kColors[] = {0xd62728, 0x2ca02c, 0xff7f0e, 0x9467bd, 0x8c564b, 0xe377c2, 0x17becf};
+
+std::vector<Eigen::Vector2d> xyOf(const std::vector<StampedPose>& traj) {
+  std::vector<Eigen::Vector2d> out;
+  for (const auto& p : traj) out.emplace_back(p.T.p.x(), p.T.p.y());
+  return out;
+}
+
+std::vector<Eigen::Vector2d> errorOverTime(const eval::EvalResult& r) {
+  std::vector<Eigen::Vector2d> out;
+  for (std::size_t i = 0; i < r.est_aligned.size(); ++i)
+    out.emplace_back(r.est_aligned[i].t, (r.est_aligned[i].T.p - r.gt_matched[i].T.p).norm());
+  return out;
+}
+
+std::string num(const nlohmann::json& v, const char* fmtstr = "{:.4g}") {
+  if (v.is_number()) return fmt::format(fmt::runtime(fmtstr), v.get<double>());
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  return "—";
+}
+
+}  // namespace
+
+void writePlots(const std::string& run_dir, const RunRecord& rec, const eval::EvalResult& est,
+                const std::vector<std::pair<std::string, eval::EvalResult>>& baselines) {
+  const std::string dir = run_dir + "/plots";
+  std::filesystem::create_directories(dir);
+  std::vector<PlotSeries> traj{{"ground truth", xyOf(rec.truth), 0x000000},
+                               {"estimator (aligned)", xyOf(est.est_aligned), 0x1f77b4}};
+  std::vector<PlotSeries> err{{"estimator", errorOverTime(est), 0x1f77b4}};
+  for (std::size_t i = 0; i < baselines.size(); ++i) {
+    const int c = kColors[i % 7];
+    traj.push_back({baselines[i].first, xyOf(baselines[i].second.est_aligned), c});
+    err.push_back({baselines[i].first, errorOverTime(baselines[i].second), c});
+  }
+  writeLinePlot(dir + "/trajectory_xy.png", "Trajectories, top view (aligned)", "x [m]", "y [m]", traj, true);
+  writeLinePlot(dir + "/ate_over_time.png", "Position error after alignment", "t [s]", "error [m]", err, false);
+}
+
+void writeReport(const std::string& path, const Scenario& s, const nlohmann::json& r, bool with_plots) {
+  std::ostringstream o;
+  o << "# Scenario `" << s.name << "`" << (s.quick ? " (quick)" : "") << "\n\n"
+    << s.description << "\n\n"
+    << "**Verdict: " << (r["passed"].get<bool>() ? "PASSED" : "FAILED") << "**  (seed " << s.sim.seed
+    << ", world `" << s.world << "`, " << s.sim.duration_s << " s"
+    << (s.gating ? "" : ", non-gating: " + s.gating_reason) << ")\n\n"
+    << "## Checks\n\n| check | value | bound | result | detail |\n|---|---|---|---|---|\n";
+  for (const auto& c : r["checks"])
+    o << "| " << c["name"].get<std::string>() << " | " << num(c["value"]) << " | " << num(c["bound"])
+      << " | " << (c["passed"].get<bool>() ? "pass" : "**FAIL**") << " | " << c["detail"].get<std::string>() << " |\n";
+  o << "\n## Metrics\n\n| metric | value |\n|---|---|\n";
+  for (const auto& [k, v] : r["metrics"].items()) o << "| " << k << " | " << num(v) << " |\n";
+  o << "\n## Baselines (same measurements, same alignment)\n\n| baseline | ATE RMSE [m] | drift [%] |\n|---|---|---|\n";
+  o << "| **estimator** | " << num(r["metrics"]["ate_rmse_m"]) << " | " << num(r["metrics"]["drift_pct"]) << " |\n";
+  for (const auto& [k, v] : r["baselines"].items())
+    o << "| " << k << " | " << num(v["ate_rmse_m"]) << " | " << num(v["drift_pct"]) << " |\n";
+  o << "\n## Timing\n\n| measure | value |\n|---|---|\n";
+  for (const auto& [k, v] : r["timing"].items()) o << "| " << k << " | " << num(v) << " |\n";
+  if (with_plots)
+    o << "\n## Plots\n\n![trajectories](plots/trajectory_xy.png)\n\n![error](plots/ate_over_time.png)\n";
+  o << "\nFiles: `trajectory.tum`, `groundtruth.tum` (TUM, body frame), `events.jsonl`, `faults.jsonl`, "
+       "`results.json`, `scenario.effective.yaml`, `estimator.effective.json`.\n";
+  writeFileAtomically(path, [&](std::ostream& out) { out << o.str(); });
+}
+
+}  // namespace gf

@@ -1,0 +1,30 @@
+// The scenario's checks evaluated on a run's metrics: each gives name, value, bound, passed.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "scenarios/core/scenario.hpp"
+
+namespace gf {
+
+struct CheckResult {
+  std::string name;       // e.g. "accuracy.ate_rmse_m", "init.mode", "beats.wheel_odometry"
+  nlohmann::json value;   // measured (number, string, or null when it could not be measured)
+  nlohmann::json bound;   // what it had to satisfy
+  bool passed = false;
+  std::string detail;     // human-readable explanation
+
+  nlohmann::json toJson() const {
+    return {{"name", name}, {"value", value}, {"bound", bound}, {"passed", passed}, {"detail", detail}};
+  }
+};
+
+/// `metrics` holds ate_rmse_m, drift_pct, rpe_1m_m, init_mode, init_time_s (any may be null);
+/// `baselines` maps name -> {"ate_rmse_m": ...}.
+std::vector<CheckResult> evaluateChecks(const Checks& checks, const nlohmann::json& metrics,
+                                        const nlohmann::json& baselines);
+
+}  // namespace gf

@@ -1,0 +1,39 @@
+#include "estimator/io/dataset_reader.hpp"
+#include "scenarios/run/source.hpp"
+
+namespace gf {
+namespace {
+
+class DatasetSource : public MeasurementSource {
+ public:
+  explicit DatasetSource(const std::string& dir) : reader_(dir), total_(reader_.count()) {
+    const std::string gt = reader_.groundTruthPath();
+    if (!gt.empty()) truth_ = readTum(gt);
+    for (const auto& f : reader_.faults()) faults_.push_back({f.type, f.start_s, f.end_s});
+  }
+  bool next(std::vector<Measurement>& out) override {
+    Measurement m;
+    if (!reader_.next(m)) return false;
+    out.push_back(std::move(m));
+    ++delivered_;
+    return true;
+  }
+  const Calibration& calibration() const override { return reader_.calibration(); }
+  std::vector<StampedPose> truth() const override { return truth_; }
+  std::vector<sim::FaultEvent> faults() const override { return faults_; }
+  double progress() const override { return total_ ? double(delivered_) / double(total_) : 1.0; }
+
+ private:
+  DatasetReader reader_;
+  std::size_t total_ = 0, delivered_ = 0;
+  std::vector<StampedPose> truth_;
+  std::vector<sim::FaultEvent> faults_;
+};
+
+}  // namespace
+
+std::unique_ptr<MeasurementSource> makeDatasetSource(const std::string& dir) {
+  return std::make_unique<DatasetSource>(dir);
+}
+
+}  // namespace gf

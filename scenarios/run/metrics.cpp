@@ -1,0 +1,57 @@
+#include "scenarios/run/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+namespace gf {
+
+nlohmann::json accuracyMetrics(const std::vector<StampedPose>& gt, const std::vector<StampedPose>& est,
+                               eval::AlignMode align, eval::EvalResult* result) {
+  nlohmann::json m = {{"ate_rmse_m", nullptr}, {"ate_rot_rmse_deg", nullptr}, {"drift_pct", nullptr},
+                      {"distance_m", nullptr}, {"matched_poses", 0}};
+  eval::EvalOptions opts;
+  opts.align = align;
+  try {
+    const eval::EvalResult r = eval::evaluate(gt, est, opts);
+    m["ate_rmse_m"] = r.ate_trans_m.rmse;
+    m["ate_rot_rmse_deg"] = r.ate_rot_deg.rmse;
+    m["ate_max_m"] = r.ate_trans_m.max;
+    m["matched_poses"] = r.matched;
+    m["distance_m"] = r.matched_length_m;
+    for (const auto& rpe : r.rpe) {
+      const std::string unit = rpe.unit == eval::RpeUnit::Metres ? "m" : "s";
+      if (rpe.trans_m.count > 0)
+        m[fmt::format("rpe_{:g}{}_m", rpe.delta, unit)] = rpe.trans_m.rmse;
+    }
+    if (!r.est_aligned.empty() && r.matched_length_m > 0) {
+      const double final_err = (r.est_aligned.back().T.p - r.gt_matched.back().T.p).norm();
+      m["final_error_m"] = final_err;
+      m["drift_pct"] = 100.0 * final_err / r.matched_length_m;
+    }
+    if (result) *result = r;
+  } catch (const std::exception& e) {
+    m["eval_error"] = e.what();
+  }
+  return m;
+}
+
+nlohmann::json initMetrics(const std::vector<Event>& events) {
+  for (const auto& e : events)
+    if (e.type == "initialized")
+      return {{"init_mode", e.data.value("mode", std::string("unknown"))}, {"init_time_s", toSec(e.t_ns)}};
+  return {{"init_mode", nullptr}, {"init_time_s", nullptr}};
+}
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const double pos = std::clamp(p, 0.0, 100.0) / 100.0 * double(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - double(lo)) * (v[hi] - v[lo]);
+}
+
+}  // namespace gf

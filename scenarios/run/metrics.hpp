@@ -1,0 +1,28 @@
+// Metrics of a run: accuracy of a trajectory against ground truth, initialization from the
+// events, latency percentiles.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "estimator/io/tum.hpp"
+#include "estimator/types/event.hpp"
+#include "scenarios/eval/trajectory_eval.hpp"
+
+namespace gf {
+
+/// ate_rmse_m, ate_rot_rmse_deg, rpe_<d>m_m, drift_pct, distance_m, matched_poses; values are
+/// null with "eval_error" set when the trajectory cannot be evaluated (e.g. never initialized).
+/// When `result` is given it receives the full evaluation.
+nlohmann::json accuracyMetrics(const std::vector<StampedPose>& gt, const std::vector<StampedPose>& est,
+                               eval::AlignMode align, eval::EvalResult* result = nullptr);
+
+/// init_mode and init_time_s (first "initialized" event), null when none.
+nlohmann::json initMetrics(const std::vector<Event>& events);
+
+/// p-th percentile (0..100) by linear interpolation; NaN for an empty list.
+double percentile(std::vector<double> v, double p);
+
+}  // namespace gf

@@ -1,0 +1,86 @@
+#include "scenarios/run/run_outputs.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include "estimator/io/atomic_file.hpp"
+#include "scenarios/report/report.hpp"
+#include "scenarios/run/checks.hpp"
+#include "scenarios/run/metrics.hpp"
+
+namespace gf {
+namespace fs = std::filesystem;
+namespace {
+
+void writeJson(const std::string& path, const nlohmann::json& j) {
+  writeFileAtomically(path, [&](std::ostream& o) { o << j.dump(2) << "\n"; });
+}
+
+void writeEvents(const std::string& path, const std::vector<Event>& events) {
+  writeFileAtomically(path, [&](std::ostream& o) {
+    for (const auto& e : events) o << e.toJson().dump() << "\n";
+  });
+}
+
+nlohmann::json timingJson(const RunRecord& rec) {
+  std::vector<double> total, front, solve;
+  for (const auto& t : rec.timings) {
+    total.push_back(t.total_ms);
+    front.push_back(t.frontend_ms);
+    solve.push_back(t.solve_ms);
+  }
+  const double sim_s = rec.sim_time_s;
+  return {{"sim_realtime_factor", rec.source_ms > 0 ? sim_s / (rec.source_ms / 1e3) : 0.0},
+          {"estimator_realtime_factor", rec.estimator_ms > 0 ? sim_s / (rec.estimator_ms / 1e3) : 0.0},
+          {"overall_realtime_factor", rec.wall_ms > 0 ? sim_s / (rec.wall_ms / 1e3) : 0.0},
+          {"frames", rec.timings.size()},
+          {"frame_ms_p50", percentile(total, 50)}, {"frame_ms_p90", percentile(total, 90)},
+          {"frame_ms_p99", percentile(total, 99)}, {"frame_ms_max", percentile(total, 100)},
+          {"frontend_ms_p50", percentile(front, 50)}, {"solve_ms_p50", percentile(solve, 50)}};
+}
+
+}  // namespace
+
+RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOptions& opts) {
+  const fs::path dir(opts.out_dir);
+  fs::create_directories(dir);
+  writeTum((dir / "groundtruth.tum").string(), rec.truth);
+  writeTum((dir / "trajectory.tum").string(), rec.estimate);
+  writeEvents((dir / "events.jsonl").string(), rec.events);
+  writeFaultsJsonl((dir / "faults.jsonl").string(), rec.faults);
+  writeFileAtomically((dir / "scenario.effective.yaml").string(),
+                      [&](std::ostream& o) { o << YAML::Dump(s.effective) << "\n"; });
+  writeJson((dir / "estimator.effective.json").string(), rec.estimator_config);
+
+  const eval::AlignMode align = eval::parseAlignMode(s.checks.accuracy.align);
+  eval::EvalResult est_eval;
+  nlohmann::json metrics = accuracyMetrics(rec.truth, rec.estimate, align, &est_eval);
+  metrics.update(initMetrics(rec.events));
+  metrics["events"] = rec.events.size();
+  nlohmann::json baselines = nlohmann::json::object();
+  std::vector<std::pair<std::string, eval::EvalResult>> baseline_evals;
+  for (const auto& [name, traj] : rec.baselines) {
+    writeTum((dir / ("baseline_" + name + ".tum")).string(), traj);
+    eval::EvalResult r;
+    baselines[name] = accuracyMetrics(rec.truth, traj, align, &r);
+    baseline_evals.emplace_back(name, r);
+  }
+  const auto checks = evaluateChecks(s.checks, metrics, baselines);
+  RunOutput out;
+  out.passed = true;  // the loader guarantees at least one check
+  nlohmann::json jchecks = nlohmann::json::array();
+  for (const auto& c : checks) {
+    out.passed = out.passed && c.passed;
+    jchecks.push_back(c.toJson());
+  }
+  out.results = {{"scenario", s.name}, {"seed", s.sim.seed}, {"quick", s.quick},
+                 {"gating", s.gating}, {"gating_reason", s.gating_reason},
+                 {"passed", out.passed}, {"checks", jchecks}, {"metrics", metrics},
+                 {"baselines", baselines}, {"timing", timingJson(rec)}};
+  if (opts.plots) writePlots(dir.string(), rec, est_eval, baseline_evals);
+  writeReport((dir / "report.md").string(), s, out.results, opts.plots);
+  writeJson((dir / "results.json").string(), out.results);  // last: its presence = run complete
+  return out;
+}
+
+}  // namespace gf

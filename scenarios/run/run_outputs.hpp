@@ -1,0 +1,35 @@
+// Everything a run produced, and the writing of the run folder (files, metrics, checks,
+// results.json, report.md, plots).
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "estimator/backend/estimator.hpp"
+#include "estimator/io/tum.hpp"
+#include "estimator/types/event.hpp"
+#include "scenarios/run/runner.hpp"
+
+namespace gf {
+
+struct RunRecord {
+  std::vector<StampedPose> truth;      // body ground truth
+  std::vector<StampedPose> estimate;   // estimator body trajectory
+  std::vector<std::pair<std::string, std::vector<StampedPose>>> baselines;
+  std::vector<sim::FaultEvent> faults;
+  std::vector<Event> events;
+  std::vector<Estimator::FrameTiming> timings;
+  nlohmann::json estimator_config;
+  double sim_time_s = 0;      // scenario time covered, s
+  double source_ms = 0;       // wall time spent producing measurements (sim or disk), ms
+  double estimator_ms = 0;    // wall time spent in the estimator, ms
+  double wall_ms = 0;         // whole loop, ms
+};
+
+/// Writes the run folder and returns the results (passed = every check passed).
+RunOutput writeRunOutputs(const Scenario& scenario, const RunRecord& rec, const RunOptions& opts);
+
+}  // namespace gf

@@ -1,0 +1,115 @@
+#include "scenarios/run/runner.hpp"
+
+#include <chrono>
+#include <filesystem>
+
+#include "estimator/backend/estimator.hpp"
+#include "estimator/baselines/baseline.hpp"
+#include "scenarios/core/data_paths.hpp"
+#include "scenarios/run/progress.hpp"
+#include "scenarios/run/run_outputs.hpp"
+#include "sim/dataset/dataset_writer.hpp"
+
+namespace gf {
+namespace fs = std::filesystem;
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+std::string estimatorConfigPath(const Scenario& s) {
+  const fs::path p(s.estimator_config);
+  return p.is_absolute() ? p.string() : assetPath(s.estimator_config);
+}
+
+/// Drives the source to its end, feeding every consumer; returns wall time in the source.
+double drive(MeasurementSource& source, const std::function<void(const Measurement&)>& consume,
+             bool progress, const std::string& label) {
+  ProgressBar bar(label, progress);
+  std::vector<Measurement> batch;
+  double source_ms = 0;
+  for (;;) {
+    batch.clear();
+    const auto t0 = Clock::now();
+    const bool more = source.next(batch);
+    source_ms += msSince(t0);
+    if (!more) break;
+    for (const auto& m : batch) consume(m);
+    bar.update(source.progress(), "");
+  }
+  bar.done();
+  return source_ms;
+}
+
+std::vector<sim::TruthSample> toTruthSamples(const std::vector<StampedPose>& truth) {
+  std::vector<sim::TruthSample> out;
+  out.reserve(truth.size());
+  for (const auto& p : truth) {
+    sim::TruthSample s;
+    s.t_ns = toNs(p.t);
+    s.T_w_b = p.T;
+    out.push_back(s);
+  }
+  return out;
+}
+
+}  // namespace
+
+RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const RunOptions& opts) {
+  fs::create_directories(opts.out_dir);
+  const EstimatorOptions est_opts =
+      loadEstimatorOptions(estimatorConfigPath(scenario), scenario.estimator_overrides);
+  Estimator estimator(est_opts, source.calibration());
+  std::vector<std::unique_ptr<Baseline>> baselines;
+  if (opts.baselines)
+    for (const auto& name : scenario.baselines) baselines.push_back(makeBaseline(name, source.calibration()));
+  std::unique_ptr<sim::DatasetWriter> writer;
+  if (!opts.record_dir.empty())
+    writer = std::make_unique<sim::DatasetWriter>(opts.record_dir, source.calibration());
+
+  RunRecord rec;
+  std::vector<Event> events;
+  const auto wall0 = Clock::now();
+  rec.source_ms = drive(source, [&](const Measurement& m) {
+    if (writer) writer->write(m);
+    const auto t0 = Clock::now();
+    estimator.feed(m);
+    rec.estimator_ms += msSince(t0);
+    for (auto& e : estimator.drainEvents()) events.push_back(std::move(e));
+    for (auto& b : baselines) b->feed(m);
+    rec.sim_time_s = toSec(timeOf(m));
+  }, opts.progress, scenario.name);
+  rec.wall_ms = msSince(wall0);
+  for (auto& e : estimator.drainEvents()) events.push_back(std::move(e));
+
+  rec.truth = source.truth();
+  rec.faults = source.faults();
+  rec.events = std::move(events);
+  for (const auto& [t, T] : estimator.trajectory()) rec.estimate.push_back({toSec(t), T});
+  for (const auto& ft : estimator.timings()) rec.timings.push_back(ft);
+  for (auto& b : baselines) {
+    std::vector<StampedPose> traj;
+    for (const auto& [t, T] : b->trajectory()) traj.push_back({toSec(t), T});
+    rec.baselines.emplace_back(b->name(), std::move(traj));
+  }
+  if (writer) {
+    writer->writeTruth(toTruthSamples(rec.truth));
+    writer->writeFaults(rec.faults);
+    writer->finish();
+  }
+  rec.estimator_config = toJson(est_opts);
+  return writeRunOutputs(scenario, rec, opts);
+}
+
+void recordDataset(const Scenario& scenario, MeasurementSource& source, const std::string& dir,
+                   bool progress) {
+  sim::DatasetWriter writer(dir, source.calibration());
+  drive(source, [&](const Measurement& m) { writer.write(m); }, progress, scenario.name);
+  writer.writeTruth(toTruthSamples(source.truth()));
+  writer.writeFaults(source.faults());
+  writer.finish();
+}
+
+}  // namespace gf

@@ -1,0 +1,36 @@
+// One scenario run: measurements (live sim or dataset) -> estimator + baselines -> files,
+// evaluation and checks.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "scenarios/core/scenario.hpp"
+#include "scenarios/run/source.hpp"
+
+namespace gf {
+
+struct RunOptions {
+  std::string out_dir;          // run folder (created)
+  std::string record_dir;       // when set, also write the dataset here (record)
+  bool progress = false;        // progress bar on stderr
+  bool baselines = true;        // run the scenario's baselines too
+  bool plots = true;            // write plots/*.png
+};
+
+struct RunOutput {
+  nlohmann::json results;       // the results.json object
+  bool passed = false;
+};
+
+/// Runs `scenario` on `source`, writes trajectory.tum, groundtruth.tum, events.jsonl,
+/// faults.jsonl, results.json, report.md, plots/ and the effective configuration into
+/// opts.out_dir. Throws InputError on bad configuration.
+RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const RunOptions& opts);
+
+/// Only drives the source into a dataset folder (no estimator).
+void recordDataset(const Scenario& scenario, MeasurementSource& source, const std::string& dir,
+                   bool progress);
+
+}  // namespace gf

@@ -1,0 +1,31 @@
+#include "scenarios/run/source.hpp"
+
+namespace gf {
+namespace {
+
+class SimSource : public MeasurementSource {
+ public:
+  explicit SimSource(const sim::SimConfig& cfg) : sim_(cfg), duration_s_(cfg.duration_s) {}
+  bool next(std::vector<Measurement>& out) override { return sim_.next(out); }
+  const Calibration& calibration() const override { return sim_.calibration(); }
+  std::vector<StampedPose> truth() const override {
+    std::vector<StampedPose> out;
+    out.reserve(sim_.truth().size());
+    for (const auto& s : sim_.truth()) out.push_back({toSec(s.t_ns), s.T_w_b});
+    return out;
+  }
+  std::vector<sim::FaultEvent> faults() const override { return sim_.faultTimeline(); }
+  double progress() const override { return duration_s_ > 0 ? sim_.time() / duration_s_ : 1.0; }
+
+ private:
+  sim::Simulator sim_;
+  double duration_s_;
+};
+
+}  // namespace
+
+std::unique_ptr<MeasurementSource> makeSimSource(const sim::SimConfig& cfg) {
+  return std::make_unique<SimSource>(cfg);
+}
+
+}  // namespace gf

@@ -1,0 +1,36 @@
+// Where a run's measurements come from: the live simulator or a recorded dataset. Both give
+// the same structs in the same order, so live and replayed runs give identical estimates.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "estimator/io/tum.hpp"
+#include "estimator/types/calibration.hpp"
+#include "estimator/types/measurements.hpp"
+#include "sim/simulator.hpp"
+
+namespace gf {
+
+class MeasurementSource {
+ public:
+  virtual ~MeasurementSource() = default;
+  /// Appends the next measurements (time order); false at the end.
+  virtual bool next(std::vector<Measurement>& out) = 0;
+  virtual const Calibration& calibration() const = 0;
+  /// Body ground truth (seconds on the scenario clock). Complete once next() returned false.
+  virtual std::vector<StampedPose> truth() const = 0;
+  virtual std::vector<sim::FaultEvent> faults() const = 0;
+  /// Progress in [0, 1].
+  virtual double progress() const = 0;
+};
+
+std::unique_ptr<MeasurementSource> makeSimSource(const sim::SimConfig& cfg);
+std::unique_ptr<MeasurementSource> makeDatasetSource(const std::string& dir);
+
+/// Fault timeline as JSON lines ({"type","start","end"} in seconds).
+void writeFaultsJsonl(const std::string& path, const std::vector<sim::FaultEvent>& faults);
+std::vector<sim::FaultEvent> readFaultsJsonl(const std::string& path);
+
+}  // namespace gf

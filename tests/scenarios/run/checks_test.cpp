@@ -1,0 +1,68 @@
+#include "scenarios/run/checks.hpp"
+
+#include <gtest/gtest.h>
+
+#include "scenarios/run/metrics.hpp"
+
+namespace gf {
+namespace {
+
+TEST(Checks, UpperBoundsPassAndFail) {
+  Checks c;
+  c.accuracy.ate_rmse_max = 0.1;
+  c.accuracy.drift_pct_max = 0.5;
+  const auto r = evaluateChecks(c, {{"ate_rmse_m", 0.05}, {"drift_pct", 0.7}}, nlohmann::json::object());
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_TRUE(r[0].passed);
+  EXPECT_EQ(r[0].name, "accuracy.ate_rmse_m");
+  EXPECT_FALSE(r[1].passed);
+}
+
+TEST(Checks, MissingValueFails) {
+  Checks c;
+  c.accuracy.ate_rmse_max = 0.1;
+  c.init.time_max_s = 1.5;
+  const auto r = evaluateChecks(c, {{"ate_rmse_m", nullptr}}, nlohmann::json::object());
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_FALSE(r[0].passed);
+  EXPECT_FALSE(r[1].passed);
+}
+
+TEST(Checks, InitModeMustMatch) {
+  Checks c;
+  c.init.mode = "visual";
+  EXPECT_TRUE(evaluateChecks(c, {{"init_mode", "visual"}}, {})[0].passed);
+  EXPECT_FALSE(evaluateChecks(c, {{"init_mode", "stationary"}}, {})[0].passed);
+  EXPECT_FALSE(evaluateChecks(c, {{"init_mode", nullptr}}, {})[0].passed);
+}
+
+TEST(Checks, MustBeatBaselineWithTolerance) {
+  Checks c;
+  c.baselines.must_beat = {"wheel_odometry", "eskf"};
+  c.baselines.tolerance = 0.1;
+  const nlohmann::json base = {{"wheel_odometry", {{"ate_rmse_m", 0.2}}}};
+  const auto r = evaluateChecks(c, {{"ate_rmse_m", 0.21}}, base);
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_TRUE(r[0].passed);   // 0.21 <= 0.2 * 1.1
+  EXPECT_NEAR(r[0].bound.get<double>(), 0.22, 1e-12);
+  EXPECT_FALSE(r[1].passed);  // eskf was not run
+}
+
+TEST(Metrics, PercentileInterpolates) {
+  EXPECT_DOUBLE_EQ(percentile({1, 2, 3, 4, 5}, 50), 3);
+  EXPECT_DOUBLE_EQ(percentile({1, 2, 3, 4}, 50), 2.5);
+  EXPECT_DOUBLE_EQ(percentile({4, 1, 3, 2}, 100), 4);
+  EXPECT_TRUE(std::isnan(percentile({}, 50)));
+}
+
+TEST(Metrics, InitFromFirstInitializedEvent) {
+  std::vector<Event> ev{{toNs(0.5), "keyframe", {}}, {toNs(1.25), "initialized", {{"mode", "visual"}}},
+                        {toNs(9.0), "initialized", {{"mode", "stationary"}}}};
+  const auto m = initMetrics(ev);
+  EXPECT_EQ(m["init_mode"], "visual");
+  EXPECT_DOUBLE_EQ(m["init_time_s"].get<double>(), 1.25);
+  EXPECT_TRUE(initMetrics({})["init_mode"].is_null());
+}
+
+}  // namespace
+}  // namespace gf

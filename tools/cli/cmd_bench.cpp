@@ -1,0 +1,74 @@
+// groundfusion bench: per-frame estimator latency (front-end, solve, total: p50/p90/p99/max)
+// and the real-time factor on a recorded dataset. Images are decoded before timing starts.
+#include <chrono>
+#include <iostream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "estimator/backend/estimator.hpp"
+#include "estimator/io/dataset_reader.hpp"
+#include "scenarios/core/data_paths.hpp"
+#include "scenarios/run/metrics.hpp"
+#include "tools/cli/commands.hpp"
+
+namespace gf::cli {
+namespace {
+
+struct BenchArgs {
+  std::string dataset;
+  std::string config;
+  std::vector<std::string> sets;
+  bool json = false;
+};
+
+nlohmann::json stats(const std::vector<double>& v) {
+  return {{"p50", percentile(v, 50)}, {"p90", percentile(v, 90)}, {"p99", percentile(v, 99)},
+          {"max", percentile(v, 100)}};
+}
+
+int runBench(const BenchArgs& a) {
+  DatasetReader reader(a.dataset);
+  std::vector<Measurement> all;  // decoded up front: the benchmark times the estimator only
+  for (Measurement m; reader.next(m);) all.push_back(std::move(m));
+  if (all.empty()) throw InputError(a.dataset + ": dataset holds no measurements");
+  const auto opts = loadEstimatorOptions(a.config.empty() ? assetPath("config/estimator.yaml") : a.config, a.sets);
+  Estimator est(opts, reader.calibration());
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const auto& m : all) est.feed(m);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double span_s = toSec(timeOf(all.back()) - timeOf(all.front()));
+  std::vector<double> fe, so, tot;
+  for (const auto& t : est.timings()) { fe.push_back(t.frontend_ms); so.push_back(t.solve_ms); tot.push_back(t.total_ms); }
+  nlohmann::json j = {{"frames", tot.size()}, {"data_s", span_s}, {"wall_s", wall_s},
+                      {"realtime_factor", wall_s > 0 ? span_s / wall_s : 0.0},
+                      {"frame_ms_p50", percentile(tot, 50)}, {"frame_ms_p90", percentile(tot, 90)},
+                      {"frame_ms_p99", percentile(tot, 99)}, {"frame_ms_max", percentile(tot, 100)},
+                      {"frontend_ms", stats(fe)}, {"solve_ms", stats(so)}, {"total_ms", stats(tot)}};
+  if (a.json) {
+    std::cout << j.dump(2) << "\n";
+    return 0;
+  }
+  std::cout << fmt::format("{} frames, {:.1f} s of data in {:.2f} s: real-time factor {:.2f}\n",
+                           tot.size(), span_s, wall_s, j["realtime_factor"].get<double>());
+  std::cout << fmt::format("{:<10} {:>8} {:>8} {:>8} {:>8}\n", "ms/frame", "p50", "p90", "p99", "max");
+  for (const char* k : {"frontend_ms", "solve_ms", "total_ms"})
+    std::cout << fmt::format("{:<10} {:>8.2f} {:>8.2f} {:>8.2f} {:>8.2f}\n", k, j[k]["p50"].get<double>(),
+                             j[k]["p90"].get<double>(), j[k]["p99"].get<double>(), j[k]["max"].get<double>());
+  return 0;
+}
+
+void setupBench(CLI::App& app, int& rc) {
+  auto a = std::make_shared<BenchArgs>();
+  CLI::App* cmd = app.add_subcommand("bench", "Estimator latency percentiles and real-time factor on a dataset");
+  cmd->add_option("dataset", a->dataset, "Dataset folder (from record)")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("--config", a->config, "Estimator YAML (default assets/config/estimator.yaml)");
+  cmd->add_option("--set", a->sets, "Estimator override key=value (repeatable)");
+  cmd->add_flag("--json", a->json, "Print JSON (keys frame_ms_p50, frame_ms_p99, realtime_factor, ...)");
+  cmd->callback([a, &rc] { rc = runBench(*a); });
+}
+
+}  // namespace
+}  // namespace gf::cli
+
+GF_REGISTER_COMMAND(bench, gf::cli::setupBench);

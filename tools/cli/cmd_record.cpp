@@ -1,0 +1,32 @@
+// groundfusion record: render once, write a dataset folder.
+#include <iostream>
+
+#include "scenarios/run/runner.hpp"
+#include "tools/cli/commands.hpp"
+#include "tools/cli/run_common.hpp"
+
+namespace gf::cli {
+namespace {
+
+void setupRecord(CLI::App& app, int& rc) {
+  auto args = std::make_shared<ScenarioArgs>();
+  CLI::App* cmd = app.add_subcommand("record", "Simulate a scenario and write its dataset");
+  cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out", args->out, "Dataset folder")->required();
+  cmd->add_option("--seed", args->seed, "Override the scenario seed")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--quick", args->quick, "Use the scenario's quick (CI) variant");
+  cmd->add_option("--set", args->sets, "Override any scenario key: key.path=value");
+  cmd->add_flag("--quiet", args->quiet, "No progress bar");
+  cmd->callback([args, &rc] {
+    const Scenario s = loadFromArgs(*args);
+    auto source = makeSimSource(s.sim);
+    recordDataset(s, *source, args->out, !args->quiet);
+    std::cout << "dataset written to " << args->out << "\n";
+    rc = 0;
+  });
+}
+
+}  // namespace
+}  // namespace gf::cli
+
+GF_REGISTER_COMMAND(record, gf::cli::setupRecord);

@@ -1,0 +1,32 @@
+// groundfusion run: sim -> estimator -> checks in one process.
+#include "scenarios/core/scenario.hpp"
+#include "scenarios/run/runner.hpp"
+#include "tools/cli/commands.hpp"
+#include "tools/cli/run_common.hpp"
+
+namespace gf::cli {
+namespace {
+
+void setupRun(CLI::App& app, int& rc) {
+  auto args = std::make_shared<ScenarioArgs>();
+  auto record = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand("run", "Run a scenario: simulate, estimate, check");
+  cmd->add_option("scenario", args->scenario, "Scenario YAML file")->required()->check(CLI::ExistingFile);
+  addScenarioOptions(cmd, *args);
+  cmd->add_option("--record", *record, "Also write the dataset to this folder");
+  cmd->callback([args, record, &rc] {
+    const Scenario s = loadFromArgs(*args);
+    auto source = makeSimSource(s.sim);
+    RunOptions opts;
+    opts.out_dir = outDir(*args, s);
+    opts.record_dir = *record;
+    opts.progress = !args->quiet;
+    opts.baselines = !args->no_baselines;
+    rc = printOutcome(runScenario(s, *source, opts), opts.out_dir);
+  });
+}
+
+}  // namespace
+}  // namespace gf::cli
+
+GF_REGISTER_COMMAND(run, gf::cli::setupRun);
