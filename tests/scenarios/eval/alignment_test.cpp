@@ -82,11 +82,11 @@ TEST(Alignment, UmeyamaExactOnThreePoints) {
 TEST(Alignment, PosYawMatchesBruteForceYawSearch) {
   Points est, gt;
   makeClouds(21, 0.2, 1.0, est, gt);
-  for (auto& p : gt) p = Eigen::AngleAxisd(0.9, Eigen::Vector3d::UnitZ()) * est[&p - &gt[0]] +
-                         Eigen::Vector3d(1, -2, 0.3) + (p - p).Constant(0.0);
   std::mt19937_64 rng(4);
   std::normal_distribution<double> n(0.0, 0.3);
-  for (auto& p : gt) p += Eigen::Vector3d(n(rng), n(rng), n(rng));
+  for (std::size_t i = 0; i < est.size(); ++i)  // yaw 0.9 rad + shift + noise
+    gt[i] = Eigen::AngleAxisd(0.9, Eigen::Vector3d::UnitZ()) * est[i] + Eigen::Vector3d(1, -2, 0.3) +
+            Eigen::Vector3d(n(rng), n(rng), n(rng));
   const Sim3 S = alignPosYaw(est, gt);
   // Brute force: for each yaw the best translation is the centroid difference.
   double best_cost = INFINITY, best_yaw = 0.0;

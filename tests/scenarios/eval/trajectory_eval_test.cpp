@@ -150,8 +150,10 @@ TEST(TrajectoryEval, RpeOnStraightLineWithScaleError) {
   EXPECT_NEAR(r.rpe[5].trans_m.rmse, 0.1, 1e-9);  // 1 s at 1 m/s
   EXPECT_EQ(r.rpe[5].trans_m.count, 191u);
   // evo's all-pairs (nearest) rule finds the same pairs here; sim3 removes the scale error.
+  // evo's all-pairs rule takes the pair nearest to 5 m within ±0.5 m: starts up to 15.5 m.
   o.rpe_pairing = RpePairing::Nearest;
-  EXPECT_EQ(evaluate(gt, est, o).rpe[2].trans_m.count, 151u);
+  EXPECT_EQ(evaluate(gt, est, o).rpe[2].trans_m.count, 156u);
+  EXPECT_NEAR(evaluate(gt, est, o).rpe[2].trans_m.min, 0.45, 1e-9);
   o.align = AlignMode::SIM3;
   EXPECT_LT(evaluate(gt, est, o).rpe[0].trans_m.max, 1e-9);
 }
@@ -166,16 +168,26 @@ TEST(TrajectoryEval, InterpolatesGroundTruthAtEstimateTimes) {
   EXPECT_EQ(r.matched, est.size());
   EXPECT_EQ(r.interpolated, est.size());
   EXPECT_NEAR(r.ate_trans_m.median, 0.002, 0.0006);
-  EXPECT_NEAR(r.gt_length_m, 30.0, 0.1);
+  // Path length against a fine numerical integral of the analytic speed.
+  double length = 0.0;
+  for (int k = 0; k < 600000; ++k) {
+    const double s = (k + 0.5) * 1e-4;
+    length += 1e-4 * std::hypot(0.5, 0.15 * std::cos(0.5 * s));
+  }
+  EXPECT_NEAR(r.gt_length_m, length, 1e-3);
 }
 
 TEST(TrajectoryEval, MaxDtLimitsMatches) {
   const Traj gt = circle();
   Traj est = gt;
-  for (auto& sp : est) sp.t += 0.05;  // inside the gt span except the tail
+  for (auto& sp : est) sp.t += 0.005;  // 5 ms late: all within max_dt of a gt sample
   EvalOptions o = mode(AlignMode::NONE);
   o.max_dt = 0.01;
-  EXPECT_EQ(evaluate(gt, est, o).matched, gt.size());  // interpolated inside the span
+  const EvalResult r = evaluate(gt, est, o);
+  EXPECT_EQ(r.matched, gt.size());
+  EXPECT_EQ(r.interpolated, gt.size() - 1);  // the last lies after the gt end: nearest
+  for (auto& sp : est) sp.t += 0.045;  // 50 ms late: halfway between 10 Hz gt samples
+  EXPECT_THROW(evaluate(gt, est, o), InputError);
   const double tail_t = gt.back().t;
   Traj outside;
   for (int i = 1; i <= 10; ++i) outside.push_back({tail_t + 0.02 * i, Pose()});
