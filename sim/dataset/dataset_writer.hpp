@@ -1,0 +1,72 @@
+// Records a simulation run to a dataset folder (layout: docs/dataset-format.md) that
+// gf::DatasetReader replays bit-identically.
+//
+// Atomic as a whole: data files are written into the folder as the run goes; dataset.json (the
+// manifest) is written last, in finish(). A folder without a manifest is an incomplete
+// recording and the reader rejects it.
+#pragma once
+
+#include <cstddef>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "estimator/types/calibration.hpp"
+#include "estimator/types/measurements.hpp"
+#include "sim/simulator.hpp"
+
+namespace gf::sim {
+
+struct DatasetWriterOptions {
+  int png_compression = 1;  // PNG zlib level 0 (fastest) .. 9 (smallest); lossless at any level
+};
+
+class DatasetWriter {
+ public:
+  /// Creates `dir` (must not exist or be empty: datasets are never mixed) and writes
+  /// calibration.yaml. Throws std::runtime_error.
+  DatasetWriter(const std::string& dir, const Calibration& calib, DatasetWriterOptions opt = {});
+  ~DatasetWriter();
+  DatasetWriter(const DatasetWriter&) = delete;
+  DatasetWriter& operator=(const DatasetWriter&) = delete;
+
+  /// Appends one measurement. Per stream, t_ns must strictly increase. An RgbdFrame must hold
+  /// rgb CV_8UC3 and depth CV_16UC1 of the calibration's size. GnssEpoch is not stored yet
+  /// (format version 1; counted in the manifest as skipped). Throws std::invalid_argument on
+  /// bad input, std::runtime_error on I/O failure.
+  void write(const Measurement& m);
+  /// An RGB-D frame with its segmentation image (CV_8UC1 or CV_16UC1 labels, same size).
+  void write(const RgbdFrame& frame, const cv::Mat& segment);
+
+  /// Ground truth of the robot body, T_w_b, to groundtruth.tum (TUM, seconds). Call once.
+  void writeTruth(const std::vector<TruthSample>& truth);
+  /// The injected faults to faults.jsonl ({"type":..,"start":s,"end":s} per line). Call once.
+  void writeFaults(const std::vector<FaultEvent>& faults);
+
+  /// Closes the streams and writes dataset.json last. No write after this.
+  void finish();
+
+  std::size_t count() const { return n_imu_ + n_wheel_ + n_rgbd_; }
+
+ private:
+  void writeImu(const ImuSample& s);
+  void writeWheel(const WheelSample& s);
+  void writeFrame(const RgbdFrame& f, const cv::Mat* segment);
+  void writePng(const std::string& rel, const cv::Mat& img) const;
+  void noteTime(TimeNs t);
+  void checkOpen() const;
+
+  std::string dir_;
+  Calibration calib_;
+  DatasetWriterOptions opt_;
+  std::ofstream imu_, wheel_, rgbd_;
+  std::size_t n_imu_ = 0, n_wheel_ = 0, n_rgbd_ = 0, n_segment_ = 0, n_gnss_skipped_ = 0;
+  std::size_t n_truth_ = 0, n_faults_ = 0;
+  TimeNs last_imu_ = 0, last_wheel_ = 0, last_rgbd_ = 0;  // per-stream order checks
+  TimeNs t_first_ = 0, t_last_ = 0;                       // span of the stored measurements
+  bool finished_ = false;
+};
+
+}  // namespace gf::sim
