@@ -54,8 +54,8 @@ void setupEval(CLI::App& app, int& rc) {
       ->required();
   cmd->add_option("est", args->est_path, "estimated trajectory (TUM)")->required();
   cmd->add_option("--align", args->align, "alignment: se3 (default), sim3, posyaw, none");
-  cmd->add_option("--max-dt", args->options.max_dt, "max timestamp difference for a match, s")
-      ->check(CLI::PositiveNumber);
+  cmd->add_option("--max-dt", args->options.max_dt,
+                  "max timestamp difference for a match, s (default 0.01)");
   cmd->add_option("--rpe-distances", args->options.rpe_distances, "RPE segment lengths, m")
       ->delimiter(',');
   cmd->add_option("--rpe-deltas", args->options.rpe_deltas_s, "RPE time deltas, s")
