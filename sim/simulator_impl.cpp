@@ -1,0 +1,160 @@
+#include "sim/simulator_impl.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <stdexcept>
+
+#include "sim/robot/robot_calibration.hpp"
+#include "sim/world/rng_streams.hpp"
+#include "sim/world/scene_loader.hpp"
+
+namespace gf::sim {
+
+Simulator::Impl::Impl(const SimConfig& c) : cfg(c) {
+  if (!(cfg.duration_s > 0)) throw std::runtime_error("sim: duration_s must be > 0");
+  faults = std::make_unique<FaultInjector>(cfg.faults);
+  model = loadScene(cfg.world_path, cfg.robot_path);
+  data.reset(mj_makeData(model.get()));
+  if (!data) throw std::runtime_error("sim: mj_makeData failed (out of memory?)");
+  build();
+  settle();
+}
+
+// Everything that depends on the compiled model.
+void Simulator::Impl::build() {
+  const mjModel* m = model.get();
+  robot = std::make_unique<DiffDriveRobot>(m);
+  follower = std::make_unique<RouteFollower>(cfg.route);
+  dt_ns = toNs(m->opt.timestep);
+  end_ns = toNs(cfg.duration_s);
+  imu = std::make_unique<ImuModel>(cfg.imu, m->opt.timestep, cfg.seed);
+  wheel = std::make_unique<WheelEncoderModel>(cfg.wheel, robot->wheelRadius(), robot->track(),
+                                              cfg.seed);
+  CameraIntrinsics k =
+      intrinsicsFromFovy(m, robot->cameraId(), cfg.camera.width, cfg.camera.height);
+  if (cfg.camera.enabled) {
+    if (!(cfg.camera.rate_hz > 0)) throw std::runtime_error("sim: camera rate_hz must be > 0");
+    renderer = std::make_unique<Renderer>(m, cfg.camera.width, cfg.camera.height);
+    camera = std::make_unique<CameraSensorModel>(cfg.camera,
+                                                 streamSeed(cfg.seed, RngStream::kCamera));
+    k = Renderer::intrinsics(m, robot->cameraId(), cfg.camera.width, cfg.camera.height);
+  }
+  truth.reserve(static_cast<std::size_t>(end_ns / std::max<TimeNs>(dt_ns, 1)) + 2);
+  mj_resetData(m, data.get());
+  robot->place(m, data.get(), cfg.start.x, cfg.start.y, cfg.start.yaw_deg * M_PI / 180.0);
+  calib = buildCalibration(m, data.get(), *robot, cfg, k, wheel->speedQuantum());
+}
+
+// Let the suspension-free robot come to rest on its wheels and caster, then start the clock.
+void Simulator::Impl::settle() {
+  const mjModel* m = model.get();
+  mjData* d = data.get();
+  warnings.reset(d);
+  const int n = static_cast<int>(std::lround(settle_s / m->opt.timestep));
+  for (int i = 0; i < n; ++i) {
+    robot->command(m, d, 0.0, 0.0);
+    mj_step(m, d);
+    warnings.check(d, d->time - settle_s);
+  }
+  d->time = 0;
+}
+
+bool Simulator::Impl::next(std::vector<Measurement>& out) {
+  while (released_ns < end_ns) {
+    physicsStep();
+    // After step k the IMU is complete up to t_{k-1}; everything else up to t_k.
+    released_ns = std::min((step_index - 2) * dt_ns, end_ns);
+    const std::size_t before = out.size();
+    release(released_ns, out);
+    if (out.size() > before) return true;
+  }
+  return false;
+}
+
+void Simulator::Impl::physicsStep() {
+  mjModel* m = model.get();
+  mjData* d = data.get();
+  const TimeNs t = step_index * dt_ns;
+  faults->applyPhysics(m, d, toSec(t));
+  mj_step1(m, d);
+  sampleState(t);
+  const Pose T_w_b = robot->T_w_b(d);
+  const BodyCommand c = follower->update(toSec(t), T_w_b.p.x(), T_w_b.p.y(), yawOf(T_w_b.q),
+                                         m->opt.timestep);
+  robot->command(m, d, c.v_mps, c.omega_radps);
+  mj_step2(m, d);
+  warnings.check(d, toSec(t));
+  ++step_index;
+}
+
+// Ground truth and sensors at the state after mj_step1 (time t).
+void Simulator::Impl::sampleState(TimeNs t) {
+  const mjModel* m = model.get();
+  const mjData* d = data.get();
+  if (t <= end_ns) {  // the step after end_ns only completes the IMU
+    TruthSample s;
+    s.t_ns = t;
+    s.T_w_b = robot->T_w_b(d);
+    s.v_w = robot->v_w(m, d);
+    s.omega_b = robot->omega_b(m, d);
+    truth.push_back(s);
+  }
+  if (cfg.imu.enabled) sampleImu(t);
+  if (cfg.wheel.enabled) {
+    wheel_buf.clear();
+    wheel->addTrueSample(t, robot->wheelAngleLeft(d), robot->wheelAngleRight(d), wheel_buf);
+    for (const WheelSample& w : wheel_buf) pending.emplace_back(w);
+  }
+  if (camera) renderIfDue(t);
+}
+
+// True IMU sample at t - dt from the velocity change over the last step.
+void Simulator::Impl::sampleImu(TimeNs t) {
+  const mjModel* m = model.get();
+  const mjData* d = data.get();
+  const Pose T_w_i = robot->T_w_imu(d);
+  const Eigen::Vector3d v_i = robot->imuVelocityWorld(m, d);
+  const Eigen::Vector3d omega_w = robot->imuOmegaWorld(m, d);
+  if (have_prev_imu) {
+    const Eigen::Vector3d g(m->opt.gravity[0], m->opt.gravity[1], m->opt.gravity[2]);
+    const Eigen::Vector3d a_w = (v_i - prev_v_i) / m->opt.timestep;
+    const Eigen::Quaterniond q_i_w = prev_T_w_i.q.conjugate();
+    imu_buf.clear();
+    imu->addTrueSample(t - dt_ns, q_i_w * (a_w - g), q_i_w * prev_omega_w, imu_buf);
+    for (const ImuSample& x : imu_buf) pending.emplace_back(x);
+  }
+  have_prev_imu = true;
+  prev_T_w_i = T_w_i;
+  prev_v_i = v_i;
+  prev_omega_w = omega_w;
+}
+
+// Renders at the first physics step at or after each nominal frame time; stamped with the
+// step's time (the state actually rendered).
+void Simulator::Impl::renderIfDue(TimeNs t) {
+  if (t < toNs(static_cast<double>(next_frame) / cfg.camera.rate_hz)) return;
+  renderer->render(model.get(), data.get(), robot->cameraId(), rgb_scratch, depth_scratch);
+  pending.emplace_back(camera->apply(t, rgb_scratch, depth_scratch));
+  while (toNs(static_cast<double>(next_frame) / cfg.camera.rate_hz) <= t) ++next_frame;
+}
+
+// Moves every pending measurement with time <= horizon to out, in (time, type) order.
+void Simulator::Impl::release(TimeNs horizon, std::vector<Measurement>& out) {
+  if (pending.empty()) return;
+  std::stable_sort(pending.begin(), pending.end(), [](const Measurement& a, const Measurement& b) {
+    const TimeNs ta = timeOf(a), tb = timeOf(b);
+    return ta != tb ? ta < tb : a.index() < b.index();
+  });
+  std::size_t n = 0;
+  while (n < pending.size() && timeOf(pending[n]) <= horizon) ++n;
+  if (n == 0) return;
+  const auto split = pending.begin() + static_cast<std::ptrdiff_t>(n);
+  std::vector<Measurement> batch(std::make_move_iterator(pending.begin()),
+                                 std::make_move_iterator(split));
+  pending.erase(pending.begin(), split);
+  faults->applySensors(batch);  // sensor-fault hook (no fault types implemented yet)
+  for (Measurement& x : batch) out.push_back(std::move(x));
+}
+
+}  // namespace gf::sim
