@@ -91,7 +91,7 @@ def colorize(t, c0, c1):
 # ---------------------------------------------------------------- textures
 def brick(rng, n=256):
     img = np.zeros((n, n, 3))
-    rows, bw, mortar = 8, n // 4, 3
+    rows, bw, mortar = n // 32, 64, 3
     bh = n // rows
     grain = fractal_noise(rng, n, 8, 4)
     for r in range(rows):
@@ -123,11 +123,11 @@ def poster(rng, n=256):
     palette = rng.integers(0, 256, (6, 3))
     img = np.ones((n, n, 3)) * rng.integers(180, 256, 3)
     yy, xx = np.mgrid[0:n, 0:n]
-    for _ in range(int(rng.integers(14, 22))):
+    for _ in range(int(rng.integers(24, 34))):
         col = palette[rng.integers(0, 6)]
         kind = rng.integers(0, 3)
         cx, cy = rng.integers(0, n, 2)
-        s = rng.integers(n // 16, n // 4)
+        s = rng.integers(n // 24, n // 6)
         if kind == 0:
             m = (abs(xx - cx) < s) & (abs(yy - cy) < rng.integers(n // 24, n // 5))
         elif kind == 1:
@@ -136,7 +136,7 @@ def poster(rng, n=256):
             m = (abs(xx - cx) + abs(yy - cy)) < s
         img[m] = col
     # "text" lines: short dark dashes
-    for _ in range(int(rng.integers(6, 12))):
+    for _ in range(int(rng.integers(10, 16))):
         y, x0 = rng.integers(4, n - 8), rng.integers(0, n // 2)
         x = x0
         while x < min(x0 + rng.integers(n // 4, n // 2), n - 4):
@@ -158,7 +158,7 @@ def carpet(rng, n=256):
 
 
 def tiles(rng, n=256):
-    k = 4  # tiles per side
+    k = n // 64  # tiles per side
     ts = n // k
     img = np.zeros((n, n, 3))
     speck = fractal_noise(rng, n, 32, 3)
@@ -168,6 +168,11 @@ def tiles(rng, n=256):
             img[i * ts:(i + 1) * ts, j * ts:(j + 1) * ts] = tone * np.array([1.0, 0.97, 0.9])
     img *= (0.55 + 0.9 * stretch(speck))[..., None]
     yy, xx = np.mgrid[0:n, 0:n]
+    for _ in range(300 * k * k // 16):  # terrazzo chips: small dark or coloured flecks
+        cy, cx = rng.integers(0, n, 2)
+        rad = rng.uniform(2.0, 6.0)
+        chip = (yy - cy) ** 2 + (xx - cx) ** 2 < rad * rad
+        img[chip] = rng.integers(0, 60, 3) if rng.random() < 0.75 else rng.integers(120, 250, 3)
     grout = (yy % ts < 3) | (xx % ts < 3)
     img[grout] = (60, 60, 65)
     return img
@@ -195,22 +200,30 @@ def cardboard(rng, n=256):
     t = stretch(fractal_noise(rng, n, 8, 5))
     img = colorize(t, (120, 85, 45), (210, 170, 110))
     img[n // 2 - 10:n // 2 + 10] *= 0.75  # tape
-    for _ in range(3):  # printed labels
-        y, x = rng.integers(20, n - 60, 2)
+    for _ in range(6):  # printed labels
+        y, x = rng.integers(4, n - 44, 2)
         img[y:y + 40, x:x + 60] = (235, 235, 230)
         img[y + 8:y + 14, x + 6:x + 50] = (20, 20, 20)
         img[y + 22:y + 28, x + 6:x + int(rng.integers(20, 54))] = (20, 20, 20)
+    for _ in range(5):  # stamped arrows / symbols in dark ink
+        y, x = rng.integers(8, n - 40, 2)
+        img[y:y + 30, x + 10:x + 16] = (40, 30, 25)
+        for k in range(12):
+            img[y + k, x + 12 - k:x + 14 + k] = (40, 30, 25)
+    img[:4], img[-4:], img[:, :4], img[:, -4:] = 60, 60, 60, 60  # darker edges
     return img
 
 
 def plaster(rng, n=256):
     """Wall paint with strong blotches (stains, pinned notes): texture everywhere."""
     t = stretch(fractal_noise(rng, n, 4, 6))
-    img = colorize(t, (120, 125, 110), (235, 230, 215))
-    for _ in range(10):
+    img = colorize(t, (95, 100, 90), (240, 235, 220))
+    for _ in range(40 * n * n // 65536):  # pinned notes, some with a dark line of "writing"
         y, x = rng.integers(0, n - 30, 2)
-        h, w = rng.integers(12, 30, 2)
-        img[y:y + h, x:x + w] = rng.integers(60, 255, 3)
+        h, w = rng.integers(8, 26, 2)
+        img[y:y + h, x:x + w] = rng.integers(40, 255, 3)
+        if rng.random() < 0.6:
+            img[y + h // 2:y + h // 2 + 2, x + 2:x + w - 2] = 25
     return img
 
 
@@ -222,10 +235,13 @@ def ceiling(rng, n=256):
     return img
 
 
+# name -> (generator, size in px). Large surfaces get 512 px so that the pattern repeats only
+# every 2-4 m (repeats confuse feature matching).
 TEXTURES = {
-    "brick": brick, "wood": wood, "carpet": carpet, "tiles": tiles, "books": books,
-    "cardboard": cardboard, "plaster": plaster, "ceiling": ceiling,
-    "poster_a": poster, "poster_b": poster, "poster_c": poster, "poster_d": poster,
+    "brick": (brick, 512), "wood": (wood, 256), "carpet": (carpet, 256), "tiles": (tiles, 512),
+    "books": (books, 256), "cardboard": (cardboard, 256), "plaster": (plaster, 512),
+    "ceiling": (ceiling, 256), "poster_a": (poster, 256), "poster_b": (poster, 256),
+    "poster_c": (poster, 256), "poster_d": (poster, 256),
 }
 
 
@@ -236,10 +252,10 @@ def main():
     ap.add_argument("--seed", type=int, default=20260101)
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
-    for i, (name, fn) in enumerate(sorted(TEXTURES.items())):
-        rng = np.random.default_rng([args.seed, i])  # one stream per texture, order-independent
+    for i, (name, (fn, size)) in enumerate(sorted(TEXTURES.items())):
+        rng = np.random.default_rng([args.seed, i])  # one stream per texture
         path = os.path.join(args.out, name + ".png")
-        write_png(path, fn(rng))
+        write_png(path, fn(rng, size))
         print(f"{path}: {os.path.getsize(path) // 1024} KiB")
 
 
