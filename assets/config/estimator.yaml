@@ -1,0 +1,66 @@
+# Default estimator configuration (Ground-Fusion / VINS-Fusion values). Keys = members of
+# gf::EstimatorOptions (estimator/backend/estimator_options.hpp); every key is optional,
+# unknown keys are errors. Override on the command line with key=value (e.g. use_wheel=false).
+
+# sliding window
+window_size: 10                # keyframes kept between solves
+keyframe_parallax_px: 10.0     # mean parallax for a keyframe, px at focal 600
+min_tracked_for_keyframe: 20   # fewer tracked features -> keyframe
+
+# solver
+trust_region: dogleg
+linear_solver: DENSE_SCHUR
+max_iterations: 8
+max_solver_time_s: 0.04        # 40 ms budget
+num_threads: 1                 # deterministic
+
+# visual
+visual_sigma_px: 1.5           # px at focal 600
+huber: 1.0
+outlier_reproj_px: 3.0         # px at focal 600
+min_depth_m: 0.1
+max_depth_m: 10.0
+depth_noise_k: 0.0025         # depth std = k d^2 + c (1/m)
+depth_noise_c: 0.003          # (m)
+max_landmarks: 150
+min_obs_for_landmark: 2
+
+# sensors
+use_wheel: true
+use_depth: true
+imu_gyro_for_wheel: true
+use_planar: true
+roll_n: 0.05                   # rad
+pitch_n: 0.05                  # rad
+zpw_n: 0.05                    # m
+estimate_extrinsic: false
+# noise: negative = from the calibration file
+acc_n: -1
+gyr_n: -1
+acc_w: -1
+gyr_w: -1
+wheel_v_n: -1
+wheel_w_n: -1
+
+# initialization
+init_still_acc_std: 0.08       # m/s^2
+init_still_gyr_max: 0.03       # rad/s
+init_still_wheel_mps: 0.01     # m/s
+init_still_parallax_px: 0.5    # px at focal 600
+init_still_time_s: 0.5         # s
+init_visual_min_frames: 8
+init_min_depth_points: 15
+
+# failure detection
+fail_max_ba: 2.5               # m/s^2
+fail_max_bg: 1.0               # rad/s
+fail_max_jump_m: 5.0           # m
+fail_min_features: 8
+
+tracker:
+  max_features: 150
+  min_distance_px: 30
+  flow_back: true
+  flow_back_max_px: 0.5
+  ransac: true
+  ransac_px: 1.0

@@ -1,0 +1,129 @@
+// The tightly-coupled RGB-D + IMU + wheel sliding-window estimator (Ground-Fusion design).
+//
+//   feed(m) in time order. IMU drives processing: an image is handled once an IMU sample at or
+//   after its time has arrived (exact interpolation of the interval ends). Per image:
+//   preintegrate IMU + wheel since the previous window frame -> track features (gyro-predicted)
+//   -> predict the pose with the IMU -> add to the window -> keyframe decision -> (initialise |
+//   optimise -> reject outliers -> failure check) -> slide (marginalize oldest / drop
+//   second-newest). Single-threaded and deterministic by default.
+//   World frame: z up, gravity -z, the body of the first window frame at initialization at the
+//   origin with yaw 0.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <deque>
+#include <utility>
+#include <vector>
+
+#include "estimator/backend/estimator_options.hpp"
+#include "estimator/backend/feature_manager.hpp"
+#include "estimator/backend/problem_builder.hpp"
+#include "estimator/backend/state.hpp"
+#include "estimator/frontend/camera_model.hpp"
+#include "estimator/frontend/feature_tracker.hpp"
+#include "estimator/types/calibration.hpp"
+#include "estimator/types/event.hpp"
+#include "estimator/types/measurements.hpp"
+
+namespace gf {
+
+class Estimator {
+ public:
+  struct FrameTiming {
+    TimeNs t_ns;
+    double frontend_ms, solve_ms, total_ms;
+  };
+  /// Sizes of the state, for memory checks.
+  struct StateCounts {
+    std::size_t frames = 0, landmarks = 0, observations = 0, prior_dim = 0, imu_buffer = 0,
+                wheel_buffer = 0, pending = 0;
+  };
+
+  Estimator(const EstimatorOptions& opt, const Calibration& calib);
+  ~Estimator();
+
+  /// Any measurement, in time order (GNSS is ignored for now).
+  void feed(const Measurement& m);
+  void feedImu(const ImuSample& s);
+  void feedWheel(const WheelSample& s);
+  void feedFrame(const RgbdFrame& f);
+  /// Low-level entry: precomputed feature tracks of one image (tests, replay of tracks).
+  /// Same path as feedFrame() after the tracker.
+  void feedFeatures(const FrameFeatures& ff);
+
+  bool initialized() const { return initialized_; }
+  /// T_w_b per processed image since initialization: the value when the frame left the
+  /// window, or the current value for frames still in it. Sorted by time.
+  std::vector<std::pair<TimeNs, Pose>> trajectory() const;
+  /// T_w_b of each image right after its own solve (what a real-time consumer saw).
+  const std::vector<std::pair<TimeNs, Pose>>& onlineTrajectory() const { return online_; }
+  std::vector<Event> drainEvents();
+  const std::vector<FrameTiming>& timings() const { return timings_; }
+
+  StateCounts counts() const;
+  /// Newest window frame (throws when empty): IMU pose, velocity, biases.
+  const Frame& newest() const;
+
+ private:
+  struct Pending {
+    TimeNs t_ns = 0;
+    std::optional<RgbdFrame> image;  // set by feedFrame
+    FrameFeatures features;          // set by feedFeatures
+  };
+  void processPending();
+  void processOne(Pending& p);
+  std::vector<ImuSample> imuInterval(TimeNs t0, TimeNs t1) const;
+  std::vector<WheelSample> wheelInterval(TimeNs t0, TimeNs t1) const;
+  void trimBuffers(TimeNs t);
+  std::unique_ptr<Frame> makeFrame(TimeNs t);
+  std::shared_ptr<WheelPreintegration> makeWheel(const std::vector<WheelSample>& wheel,
+                                                 const std::vector<ImuSample>& imu,
+                                                 const Eigen::Vector3d& bg) const;
+  void predict(Frame& f) const;
+  void afterFeatures(std::unique_ptr<Frame> f, const FrameFeatures& ff, double frontend_ms,
+                     TimeNs t_start_wall);
+  // estimator_steps.cpp
+  bool tryInitialize();
+  bool tryStationary(bool* still);  // *still: the robot stands still (maybe not long enough)
+  bool tryVisual();
+  void alignWorld();
+  double optimize();
+  void removeOutliers();
+  std::string detectFailure(const Pose& prev_newest) const;
+  void reset(const std::string& reason);
+  void slide(bool second_is_keyframe);
+  void mergeIntoNext(std::size_t k);
+  void recordFinal(const Frame& f);
+  Pose bodyPose(const Frame& f) const;
+  void emit(TimeNs t, const std::string& type, nlohmann::json data);
+
+  EstimatorOptions opt_;
+  Calibration calib_;
+  ImuNoise imu_noise_;
+  WheelPreintegrationOptions wheel_opt_;
+  CameraModel cam_;
+  FeatureTracker tracker_;
+  FactorContext ctx_;
+  double T_i_c_[kPoseSize];  // extrinsic parameter block (camera in IMU)
+
+  Window window_;
+  FeatureManager fm_;
+  std::shared_ptr<MarginalizationInfo> prior_;
+  std::vector<int> last_landmarks_;  // landmarks of the last solve (for marginalization)
+  bool initialized_ = false;
+  FrameId next_id_ = 1;
+  TimeNs init_start_ns_ = -1;        // time of the first frame since start / reset
+
+  std::deque<ImuSample> imu_buf_;
+  std::deque<WheelSample> wheel_buf_;
+  std::deque<Pending> pending_;
+
+  std::map<TimeNs, Pose> final_;     // T_w_b of frames that left the window
+  std::vector<std::pair<TimeNs, Pose>> online_;
+  std::vector<Event> events_;
+  std::vector<FrameTiming> timings_;
+};
+
+}  // namespace gf

@@ -1,0 +1,94 @@
+#include "estimator/backend/estimator_options.hpp"
+
+#include <stdexcept>
+
+#include "estimator/io/strict_yaml.hpp"
+
+namespace gf {
+namespace {
+
+// One list of members drives both the loader and the JSON dump (they cannot drift apart).
+#define GF_ESTIMATOR_OPTION_MEMBERS(X)                                                      \
+  X(window_size) X(keyframe_parallax_px) X(min_tracked_for_keyframe) X(trust_region)         \
+  X(linear_solver) X(max_iterations) X(max_solver_time_s) X(num_threads) X(visual_sigma_px)  \
+  X(huber) X(outlier_reproj_px) X(min_depth_m) X(max_depth_m) X(depth_noise_k) X(depth_noise_c)               \
+  X(max_landmarks) X(min_obs_for_landmark) X(use_wheel) X(use_depth) X(imu_gyro_for_wheel)   \
+  X(use_planar) X(roll_n) X(pitch_n) X(zpw_n) X(estimate_extrinsic) X(acc_n) X(gyr_n)        \
+  X(acc_w) X(gyr_w) X(wheel_v_n) X(wheel_w_n) X(init_still_acc_std) X(init_still_gyr_max)    \
+  X(init_still_wheel_mps) X(init_still_parallax_px) X(init_still_time_s)                     \
+  X(init_visual_min_frames) X(init_min_depth_points) X(fail_max_ba) X(fail_max_bg)           \
+  X(fail_max_jump_m) X(fail_min_features)
+
+nlohmann::json trackerJson(const TrackerOptions& t) {
+  nlohmann::json j;
+#define GF_T(m) j[#m] = t.m;
+  GF_T(max_features) GF_T(min_distance_px) GF_T(quality) GF_T(klt_window) GF_T(klt_levels)
+  GF_T(flow_back) GF_T(flow_back_max_px) GF_T(ransac) GF_T(ransac_px) GF_T(ransac_focal_px)
+  GF_T(ransac_confidence) GF_T(equalize) GF_T(depth_min_m) GF_T(depth_max_m) GF_T(border_px)
+#undef GF_T
+  return j;
+}
+
+}  // namespace
+
+void validate(const EstimatorOptions& o) {
+  auto need = [](bool ok, const char* what) {
+    if (!ok) throw std::invalid_argument(std::string("estimator options: ") + what);
+  };
+  need(o.window_size >= 3 && o.window_size <= 50, "window_size must be in [3, 50]");
+  need(o.max_iterations >= 1, "max_iterations must be >= 1");
+  need(o.max_solver_time_s > 0, "max_solver_time_s must be > 0");
+  need(o.num_threads >= 1, "num_threads must be >= 1");
+  need(o.trust_region == "dogleg" || o.trust_region == "levenberg_marquardt",
+       "trust_region must be dogleg or levenberg_marquardt");
+  need(o.linear_solver == "DENSE_SCHUR" || o.linear_solver == "SPARSE_SCHUR" ||
+           o.linear_solver == "DENSE_QR" || o.linear_solver == "SPARSE_NORMAL_CHOLESKY" ||
+           o.linear_solver == "DENSE_NORMAL_CHOLESKY" || o.linear_solver == "ITERATIVE_SCHUR",
+       "unknown linear_solver");
+  need(o.visual_sigma_px > 0 && o.huber > 0, "visual_sigma_px and huber must be > 0");
+  need(o.min_depth_m > 0 && o.max_depth_m > o.min_depth_m, "bad depth range");
+  need(o.depth_noise_k >= 0 && o.depth_noise_c > 0, "bad depth noise");
+  need(o.roll_n > 0 && o.pitch_n > 0 && o.zpw_n > 0, "planar noise must be > 0");
+  need(o.max_landmarks >= 10, "max_landmarks must be >= 10");
+  need(o.min_obs_for_landmark >= 2, "min_obs_for_landmark must be >= 2");
+  need(o.init_visual_min_frames >= 3 && o.init_visual_min_frames <= o.window_size + 1,
+       "init_visual_min_frames must be in [3, window_size + 1]");
+}
+
+EstimatorOptions parseEstimatorOptions(const YAML::Node& root, const std::string& file) {
+  EstimatorOptions o;
+  StrictMap m(root, file);
+#define GF_GET(member) m.get(#member, o.member);
+  GF_ESTIMATOR_OPTION_MEMBERS(GF_GET)
+#undef GF_GET
+  if (m.has("tracker")) {
+    StrictMap t = m.child("tracker");
+    loadTrackerOptions(t, o.tracker);
+    t.finish();
+  }
+  m.finish();
+  try {
+    validate(o);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(file + ": " + e.what());
+  }
+  return o;
+}
+
+EstimatorOptions loadEstimatorOptions(const std::string& yaml_path,
+                                      const std::vector<std::string>& overrides) {
+  YAML::Node root = loadYamlFile(yaml_path);
+  for (const auto& a : overrides) applyOverride(root, a);
+  return parseEstimatorOptions(root, yaml_path);
+}
+
+nlohmann::json toJson(const EstimatorOptions& o) {
+  nlohmann::json j;
+#define GF_PUT(member) j[#member] = o.member;
+  GF_ESTIMATOR_OPTION_MEMBERS(GF_PUT)
+#undef GF_PUT
+  j["tracker"] = trackerJson(o.tracker);
+  return j;
+}
+
+}  // namespace gf

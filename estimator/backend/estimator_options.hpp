@@ -1,0 +1,77 @@
+// Options of the sliding-window estimator (back-end + initialization + front-end options).
+// Defaults follow the Ground-Fusion / VINS-Fusion configuration. YAML keys = member names
+// (assets/config/estimator.yaml); the front-end options live in the nested map `tracker`.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "estimator/frontend/tracker_options.hpp"
+
+namespace gf {
+
+struct EstimatorOptions {
+  // --- sliding window ---
+  int window_size = 10;                // frames kept between solves (the new one makes +1)
+  double keyframe_parallax_px = 10.0;  // mean parallax for a keyframe, px at focal 600
+  int min_tracked_for_keyframe = 20;   // fewer tracked features -> keyframe
+  // --- solver (Ceres) ---
+  std::string trust_region = "dogleg";      // "dogleg" | "levenberg_marquardt"
+  std::string linear_solver = "DENSE_SCHUR";// "DENSE_SCHUR" | "SPARSE_SCHUR" | "DENSE_QR" ...
+  int max_iterations = 8;              // per solve
+  double max_solver_time_s = 0.04;     // per solve, s (ceres max_solver_time_in_seconds)
+  int num_threads = 1;                 // 1 = deterministic
+  // --- visual factors ---
+  double visual_sigma_px = 1.5;        // reprojection std, px at focal 600
+  double huber = 1.0;                  // Huber loss scale on whitened residuals
+  double outlier_reproj_px = 3.0;      // drop observations above this, px at focal 600
+  double min_depth_m = 0.1;            // valid landmark depth, m
+  double max_depth_m = 10.0;
+  double depth_noise_k = 0.0025;       // RGB-D depth std = k d^2 + c: k in 1/m
+  double depth_noise_c = 0.003;        // and c in m
+  int max_landmarks = 150;             // optimized landmarks per solve (longest tracks first)
+  int min_obs_for_landmark = 2;        // observations before a landmark enters the problem
+  // --- sensors / factors ---
+  bool use_wheel = true;               // wheel preintegration factors
+  bool use_depth = true;               // RGB-D depth factors + depth-initialised landmarks
+  bool imu_gyro_for_wheel = true;      // replace the wheel yaw rate by the IMU gyro
+  bool use_planar = true;              // planar-motion constraint (roll, pitch, z of body)
+  double roll_n = 0.05;                // planar constraint std on roll between frames, rad
+  double pitch_n = 0.05;               // planar constraint std on pitch, rad
+  double zpw_n = 0.05;                 // planar constraint std on z, m
+  bool estimate_extrinsic = false;     // T_i_c optimised (else constant)
+  // Noise overrides; negative = take the value from the calibration file.
+  double acc_n = -1, gyr_n = -1, acc_w = -1, gyr_w = -1;  // as gf::Calibration
+  double wheel_v_n = -1, wheel_w_n = -1;                   // as gf::Calibration
+  // --- initialization ---
+  double init_still_acc_std = 0.08;    // accelerometer norm std below -> still, m/s^2
+  double init_still_gyr_max = 0.03;    // mean |gyro| below -> still, rad/s
+  double init_still_wheel_mps = 0.01;  // mean |wheel v| below -> still, m/s
+  double init_still_parallax_px = 0.5; // mean parallax below -> still, px at focal 600
+  double init_still_time_s = 0.5;      // stillness needed for stationary init, s
+  int init_visual_min_frames = 8;      // window frames before a visual init attempt
+  int init_min_depth_points = 15;      // PnP needs this many depth points
+  // --- failure detection ---
+  double fail_max_ba = 2.5;            // |ba| above -> reset, m/s^2
+  double fail_max_bg = 1.0;            // |bg| above -> reset, rad/s
+  double fail_max_jump_m = 5.0;        // translation between two frames above -> reset, m
+  int fail_min_features = 8;           // fewer landmarks AND no wheel -> reset
+  // --- front-end ---
+  TrackerOptions tracker;
+};
+
+/// Load options from YAML (strict: unknown keys, wrong types are InputErrors naming
+/// file:line:key). `overrides` are "key.path=value" applied before parsing.
+EstimatorOptions loadEstimatorOptions(const std::string& yaml_path,
+                                      const std::vector<std::string>& overrides = {});
+/// Parse options from an already-loaded YAML tree (`file` names it in messages).
+EstimatorOptions parseEstimatorOptions(const YAML::Node& root, const std::string& file);
+/// The effective configuration (all members), for writing next to results.
+nlohmann::json toJson(const EstimatorOptions& o);
+/// Throws std::invalid_argument when options are inconsistent.
+void validate(const EstimatorOptions& o);
+
+}  // namespace gf

@@ -1,0 +1,208 @@
+// Estimator steps: initialization, optimization, outlier rejection, failure detection, reset
+// and window sliding (the per-frame flow lives in estimator.cpp).
+#include <cmath>
+
+#include <ceres/problem.h>
+
+#include "estimator/backend/estimator.hpp"
+#include "estimator/backend/marginalizer.hpp"
+#include "estimator/init/stationary_init.hpp"
+#include "estimator/init/visual_init.hpp"
+
+namespace gf {
+
+Pose Estimator::bodyPose(const Frame& f) const { return f.T_w_i() * calib_.T_b_i.inverse(); }
+
+bool Estimator::tryInitialize() {
+  if (window_.size() < 3) return false;
+  bool still = false;
+  if (tryStationary(&still)) return true;
+  return !still && tryVisual();  // still but not long enough yet: wait for stationary init
+}
+
+bool Estimator::tryStationary(bool* still) {
+  std::vector<ImuSample> imu;
+  std::vector<WheelSample> wheel;
+  for (std::size_t k = 1; k < window_.size(); ++k) {
+    imu.insert(imu.end(), window_[k].imu_raw.begin(), window_[k].imu_raw.end());
+    wheel.insert(wheel.end(), window_[k].wheel_raw.begin(), window_[k].wheel_raw.end());
+  }
+  if (imu.size() < 10) return false;
+  const StillnessStats s = stillnessStats(imu, wheel);
+  int common = 0;
+  const double par = 600.0 * fm_.meanParallax(window_.front().id, window_.back().id, &common);
+  int votes = 0, avail = 1;
+  votes += (s.acc_norm_std < opt_.init_still_acc_std && s.gyr_mean < opt_.init_still_gyr_max);
+  if (!wheel.empty()) {
+    ++avail;
+    votes += s.wheel_speed < opt_.init_still_wheel_mps;
+  }
+  if (common >= 10) {
+    ++avail;
+    votes += par < opt_.init_still_parallax_px;
+  }
+  *still = votes >= std::min(2, avail);
+  if (!*still || s.duration_s < opt_.init_still_time_s) return false;
+  const StationaryInit si = stationaryInit(imu);
+  for (std::size_t k = 0; k < window_.size(); ++k) {
+    Frame& f = window_[k];
+    f.setPose(Pose(si.R_w_i, Eigen::Vector3d::Zero()));
+    f.v().setZero();
+    f.ba().setZero();
+    f.bg() = si.bg;
+    if (f.imu) f.imu->repropagate(Eigen::Vector3d::Zero(), si.bg);
+  }
+  alignWorld();
+  initialized_ = true;
+  emit(window_.back().t_ns, "initialized",
+       {{"mode", "stationary"}, {"time_s", toSec(window_.back().t_ns - init_start_ns_)},
+        {"acc_std", s.acc_norm_std}, {"parallax_px", par}});
+  return true;
+}
+
+bool Estimator::tryVisual() {
+  if (static_cast<int>(window_.size()) < opt_.init_visual_min_frames) return false;
+  VisualInitOptions vo;
+  vo.min_points = opt_.init_min_depth_points;
+  vo.gravity = calib_.gravity;
+  const VisualInitResult r = visualInit(window_, fm_, calib_.T_i_c, vo);
+  if (!r.ok) return false;
+  for (std::size_t k = 0; k < window_.size(); ++k) {
+    Frame& f = window_[k];
+    f.setPose(r.T_w_i[k]);
+    f.v() = r.v_w[k];
+    f.ba().setZero();
+    f.bg() = r.bg;
+  }
+  alignWorld();
+  initialized_ = true;
+  emit(window_.back().t_ns, "initialized",
+       {{"mode", "visual"}, {"time_s", toSec(window_.back().t_ns - init_start_ns_)},
+        {"gravity_raw", r.gravity_norm_raw}});
+  return true;
+}
+
+void Estimator::alignWorld() {
+  // Put the body of the oldest frame at the anchor (origin, yaw 0; or the last good pose
+  // before a reset, so the trajectory stays continuous).
+  const Pose T_w_b0 = bodyPose(window_.front());
+  double yaw_target = 0;
+  Eigen::Vector3d p_target = Eigen::Vector3d::Zero();
+  if (!online_.empty()) {
+    yaw_target = yawOf(online_.back().second.q);
+    p_target = online_.back().second.p;
+  }
+  const Eigen::Quaterniond C(Eigen::AngleAxisd(yaw_target - yawOf(T_w_b0.q), Eigen::Vector3d::UnitZ()));
+  for (std::size_t k = 0; k < window_.size(); ++k) {
+    Frame& f = window_[k];
+    const Pose T = f.T_w_i();
+    f.setPose(Pose(C * T.q, C * (T.p - T_w_b0.p) + p_target));
+    f.v() = C * f.v();
+  }
+  fm_.initDepths(window_.cameraPoses(calib_.T_i_c));
+}
+
+double Estimator::optimize() {
+  last_landmarks_ = selectLandmarks(fm_, opt_.max_landmarks, opt_.min_obs_for_landmark);
+  ceres::Problem problem;
+  buildProblem(problem, ctx_, window_, fm_, last_landmarks_, prior_);
+  const SolveSummary s = solveProblem(problem, opt_);
+  emit(window_.back().t_ns, "solver",
+       {{"iterations", s.iterations}, {"ms", s.ms}, {"cost", s.final_cost},
+        {"initial_cost", s.initial_cost}, {"landmarks", last_landmarks_.size()}});
+  // Re-linearise preintegrations whose bias moved far from the linearisation point.
+  for (std::size_t k = 1; k < window_.size(); ++k) {
+    Frame& i = window_[k - 1];
+    Frame& j = window_[k];
+    if (!j.imu) continue;
+    if ((i.bg() - j.imu->linearizedBg()).norm() > 0.01 || (i.ba() - j.imu->linearizedBa()).norm() > 0.1)
+      j.imu->repropagate(i.ba(), i.bg());
+  }
+  return s.ms;
+}
+
+void Estimator::removeOutliers() {
+  const CameraPoses T = window_.cameraPoses(calib_.T_i_c);
+  const double thr = opt_.outlier_reproj_px / 600.0;
+  std::vector<std::pair<int, FrameId>> bad;
+  for (int id : last_landmarks_) {
+    const Landmark& l = fm_.landmarks().at(id);
+    if (!l.initialised || !T.count(l.anchor())) continue;
+    const Eigen::Vector3d P_w = fm_.worldPoint(l, T);
+    for (std::size_t k = 1; k < l.obs.size(); ++k) {
+      auto it = T.find(l.obs[k].frame);
+      if (it == T.end()) continue;
+      const Eigen::Vector3d P_c = it->second.inverse() * P_w;
+      const double err = P_c.z() > 0 ? (P_c.head<2>() / P_c.z() - l.obs[k].xy1.head<2>()).norm() : 1e9;
+      if (err > thr) bad.emplace_back(id, l.obs[k].frame);
+    }
+  }
+  for (const auto& b : bad) fm_.removeObservation(b.first, b.second, T);
+}
+
+std::string Estimator::detectFailure(const Pose& prev_newest) const {
+  const Frame& f = window_.back();
+  if (f.ba().norm() > opt_.fail_max_ba) return "large_acc_bias";
+  if (f.bg().norm() > opt_.fail_max_bg) return "large_gyro_bias";
+  if ((f.T_w_i().p - prev_newest.p).norm() > opt_.fail_max_jump_m) return "position_jump";
+  for (double x : f.pose) if (!std::isfinite(x)) return "not_finite";
+  const bool wheel = opt_.use_wheel && f.wheel;
+  if (f.n_features < opt_.fail_min_features && !wheel) return "few_features";
+  return "";
+}
+
+void Estimator::reset(const std::string& reason) {
+  emit(window_.back().t_ns, "reset", {{"reason", reason}});
+  // Keep what the frames looked like before the failing solve (their online estimates).
+  for (auto it = online_.rbegin(); it != online_.rend() && it->first >= window_.front().t_ns; ++it)
+    final_[it->first] = it->second;
+  window_.clear();
+  fm_.clear();
+  prior_.reset();
+  last_landmarks_.clear();
+  initialized_ = false;
+  init_start_ns_ = -1;
+}
+
+void Estimator::recordFinal(const Frame& f) { final_[f.t_ns] = bodyPose(f); }
+
+void Estimator::mergeIntoNext(std::size_t k) {
+  Frame& a = window_[k];
+  Frame& b = window_[k + 1];
+  if (a.imu && b.imu) {
+    for (const ImuStep& s : b.imu->samples()) a.imu->push(s.dt, s.acc, s.gyr);
+    b.imu = a.imu;
+  }
+  a.imu_raw.insert(a.imu_raw.end(), b.imu_raw.begin() + (b.imu_raw.empty() ? 0 : 1), b.imu_raw.end());
+  b.imu_raw.swap(a.imu_raw);
+  a.wheel_raw.insert(a.wheel_raw.end(), b.wheel_raw.begin() + (b.wheel_raw.empty() ? 0 : 1),
+                     b.wheel_raw.end());
+  b.wheel_raw.swap(a.wheel_raw);
+  b.wheel = makeWheel(b.wheel_raw, b.imu_raw, window_[k - 1].bg());
+}
+
+void Estimator::slide(bool second_is_keyframe) {
+  const CameraPoses T = window_.cameraPoses(calib_.T_i_c);
+  const std::size_t n = window_.size();
+  if (second_is_keyframe) {
+    prior_ = marginalizeOldest(ctx_, window_, fm_, last_landmarks_, prior_);
+    emit(window_.front().t_ns, "marginalize", {{"which", "old"}});
+    recordFinal(window_.front());
+    fm_.removeFrame(window_.front().id, T);
+    window_.take(0);
+    Frame& f = window_.front();
+    f.imu.reset();
+    f.wheel.reset();
+    f.imu_raw.clear();
+    f.wheel_raw.clear();
+  } else {
+    prior_ = marginalizeSecondNewest(ctx_, window_, prior_);
+    emit(window_[n - 2].t_ns, "marginalize", {{"which", "second_new"}});
+    recordFinal(window_[n - 2]);
+    fm_.removeFrame(window_[n - 2].id, T);
+    mergeIntoNext(n - 2);
+    window_.take(n - 2);
+  }
+}
+
+}  // namespace gf
