@@ -41,6 +41,8 @@ Renderer::Renderer(const mjModel* m, int width, int height, const RendererOption
     : width_(width), height_(height) {
   if (!m) throw std::invalid_argument("Renderer: null mjModel");
   if (width <= 0 || height <= 0) throw std::invalid_argument("Renderer: bad image size");
+  rgb_buf_.resize(static_cast<size_t>(width) * height * 3);
+  depth_buf_.resize(static_cast<size_t>(width) * height);
   egl_ = std::make_unique<EglContext>();  // throws when EGL is unavailable
   mjr_defaultContext(&con_);
   mjv_defaultScene(&scn_);
@@ -64,18 +66,16 @@ Renderer::Renderer(const mjModel* m, int width, int height, const RendererOption
   scn_.flags[mjRND_SKYBOX] = 0;
   scn_.flags[mjRND_FOG] = 0;
   scn_.flags[mjRND_HAZE] = 0;
-  rgb_buf_.resize(static_cast<size_t>(width) * height * 3);
-  depth_buf_.resize(static_cast<size_t>(width) * height);
 }
 
 Renderer::~Renderer() {
+  bool current = true;
   try {
     egl_->makeCurrent();
   } catch (...) {
-    // Freeing GL objects without the context would touch another context; EGL frees them
-    // with the context below anyway.
+    current = false;  // e.g. current on another thread: GL objects go with the context below
   }
-  mjr_freeContext(&con_);
+  if (current) mjr_freeContext(&con_);
   mjv_freeScene(&scn_);
   egl_.reset();
 }
