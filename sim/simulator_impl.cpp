@@ -29,6 +29,7 @@ void Simulator::Impl::build() {
   dt_ns = toNs(m->opt.timestep);
   end_ns = toNs(cfg.duration_s);
   imu = std::make_unique<ImuModel>(cfg.imu, m->opt.timestep, cfg.seed);
+  vibration = std::make_unique<RideVibration>(vibration_opt, m->opt.timestep, cfg.seed);
   wheel = std::make_unique<WheelEncoderModel>(cfg.wheel, robot->wheelRadius(), robot->track(),
                                               cfg.seed);
   CameraIntrinsics k =
@@ -121,13 +122,17 @@ void Simulator::Impl::sampleImu(TimeNs t) {
     const Eigen::Vector3d a_w = (v_i - prev_v_i) / m->opt.timestep;
     const Eigen::Quaterniond q_i_w = prev_T_w_i.q.conjugate();
     imu_buf.clear();
-    imu->addTrueSample(t - dt_ns, q_i_w * (a_w - g), q_i_w * prev_omega_w, imu_buf);
+    Eigen::Vector3d vib_acc, vib_gyr;
+    vibration->step(prev_wheel_speed, vib_acc, vib_gyr);
+    imu->addTrueSample(t - dt_ns, q_i_w * (a_w - g) + vib_acc, q_i_w * prev_omega_w + vib_gyr,
+                       imu_buf);
     for (const ImuSample& x : imu_buf) pending.emplace_back(x);
   }
   have_prev_imu = true;
   prev_T_w_i = T_w_i;
   prev_v_i = v_i;
   prev_omega_w = omega_w;
+  prev_wheel_speed = robot->wheelGroundSpeed(d);
 }
 
 // Renders at the first physics step at or after each nominal frame time; stamped with the

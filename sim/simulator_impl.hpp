@@ -16,6 +16,7 @@
 #include "sim/render/camera_model.hpp"
 #include "sim/render/renderer.hpp"
 #include "sim/robot/diff_drive.hpp"
+#include "sim/robot/ride_vibration.hpp"
 #include "sim/robot/route_follower.hpp"
 #include "sim/sensors/imu_model.hpp"
 #include "sim/sensors/wheel_model.hpp"
@@ -38,6 +39,8 @@ struct Simulator::Impl {
   std::unique_ptr<DiffDriveRobot> robot;
   std::unique_ptr<RouteFollower> follower;
   std::unique_ptr<ImuModel> imu;
+  std::unique_ptr<RideVibration> vibration;  // added to the IMU's true signal
+  RideVibrationOptions vibration_opt;         // defaults (not yet in SimConfig)
   std::unique_ptr<WheelEncoderModel> wheel;
   std::unique_ptr<FaultInjector> faults;
   std::unique_ptr<Renderer> renderer;       // only when cfg.camera.enabled
@@ -60,6 +63,7 @@ struct Simulator::Impl {
   Pose prev_T_w_i;
   Eigen::Vector3d prev_v_i = Eigen::Vector3d::Zero();      // world, m/s
   Eigen::Vector3d prev_omega_w = Eigen::Vector3d::Zero();  // world, rad/s
+  double prev_wheel_speed = 0;  // mean |wheel rim speed|, m/s
 
   cv::Mat rgb_scratch, depth_scratch;  // renderer outputs
 

@@ -47,6 +47,8 @@ DiffDriveRobot::DiffDriveRobot(const mjModel* m, const RobotNames& n) {
   const int jr = requireId(m, mjOBJ_JOINT, n.wheel_right, "joint");
   qadr_left_ = m->jnt_qposadr[jl];
   qadr_right_ = m->jnt_qposadr[jr];
+  dadr_left_ = m->jnt_dofadr[jl];
+  dadr_right_ = m->jnt_dofadr[jr];
   act_left_ = requireId(m, mjOBJ_ACTUATOR, n.wheel_left, "actuator");
   act_right_ = requireId(m, mjOBJ_ACTUATOR, n.wheel_right, "actuator");
   imu_ = requireId(m, mjOBJ_SITE, n.imu_site, "site");

@@ -2,6 +2,8 @@
 // placement, wheel commands, and frame/velocity read-outs.
 #pragma once
 
+#include <cmath>
+
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
@@ -35,6 +37,10 @@ class DiffDriveRobot {
   double track() const { return track_; }         // true wheel separation, m
   double wheelAngleLeft(const mjData* d) const { return d->qpos[qadr_left_]; }    // rad
   double wheelAngleRight(const mjData* d) const { return d->qpos[qadr_right_]; }  // rad
+  /// Mean rim speed of the two wheels, (|w_l| + |w_r|) / 2 * r, m/s.
+  double wheelGroundSpeed(const mjData* d) const {
+    return 0.5 * (std::abs(d->qvel[dadr_left_]) + std::abs(d->qvel[dadr_right_])) * radius_;
+  }
 
   // Read-outs, valid after mj_step1 / mj_forward (kinematics and velocities current).
   Pose T_w_b(const mjData* d) const;
@@ -54,7 +60,7 @@ class DiffDriveRobot {
 
  private:
   int base_ = -1, free_qadr_ = -1, free_dadr_ = -1;
-  int qadr_left_ = -1, qadr_right_ = -1;
+  int qadr_left_ = -1, qadr_right_ = -1, dadr_left_ = -1, dadr_right_ = -1;
   int act_left_ = -1, act_right_ = -1;
   int imu_ = -1, gnss_ = -1, cam_ = -1;
   double radius_ = 0, track_ = 0;

@@ -14,6 +14,7 @@ enum class RngStream : std::uint64_t {
   kImuBiasInit = 5,
   kWheelNoise = 6,
   kCamera = 7,
+  kRideVibration = 8,
 };
 
 /// Seed of one stream: splitmix64 of (seed ^ stream constant), so nearby scenario seeds give

@@ -51,24 +51,38 @@ TEST(SimulatorImu, GravityMagnitudeAtRestAfterRemovingDrawnBias) {
   EXPECT_GT(ref.initialAccBias().norm(), 1e-3);  // a bias really was drawn
 }
 
-TEST(SimulatorImu, NoiseFreeVibrationFloorIsSmall) {
-  // True (noise-free) accelerometer at rest and driving straight at 0.5 m/s: the contact
-  // model must not add numerical chatter (std far below the sensor's own white noise).
+TEST(SimulatorImu, NoiseFreeFloorIsRideVibrationNotChatter) {
+  // True (noise-free) accelerometer at rest and driving straight at 0.5 m/s. The contact
+  // model itself is smooth (no chatter); driving shows only the ride-vibration model's
+  // band-limited, speed-proportional vibration: (0.05, 0.05, 0.1) m/s^2 at 0.5 m/s per axis,
+  // somewhat reduced by the IMU's 50 Hz low-pass. No spikes: every sample within 6 std.
   SimConfig c = flatConfig(8.0);
   test::noiseFree(c);
   c.route.commands = {{1.0, 8.0, 0.5, 0.0}};
   Simulator sim(c);
   const auto s = runAll(sim);
-  auto stdIn = [&](double t0, double t1) {
+  auto statsIn = [&](double t0, double t1, Eigen::Vector3d& sd, double& max_dev) {
     std::vector<ImuSample> w;
     for (const ImuSample& x : s.imu) if (toSec(x.t_ns) >= t0 && toSec(x.t_ns) < t1) w.push_back(x);
     const Eigen::Vector3d m = meanAcc(w);
-    double v = 0;
-    for (const ImuSample& x : w) v += (x.acc - m).squaredNorm();
-    return std::sqrt(v / w.size());
+    sd.setZero();
+    max_dev = 0;
+    for (const ImuSample& x : w) {
+      sd += (x.acc - m).cwiseAbs2() / static_cast<double>(w.size());
+      max_dev = std::max(max_dev, (x.acc - m).cwiseAbs().maxCoeff());
+    }
+    sd = sd.cwiseSqrt();
   };
-  EXPECT_LT(stdIn(0.0, 1.0), 0.01);   // at rest
-  EXPECT_LT(stdIn(3.0, 8.0), 0.02);   // cruising (after the 0.5 s ramp)
+  Eigen::Vector3d sd;
+  double max_dev = 0;
+  statsIn(0.0, 1.0, sd, max_dev);
+  EXPECT_LT(max_dev, 1e-6);  // at rest: exactly still
+  statsIn(3.0, 8.0, sd, max_dev);
+  EXPECT_GT(sd.z(), 0.06);
+  EXPECT_LT(sd.z(), 0.11);
+  EXPECT_GT(sd.x(), 0.03);
+  EXPECT_LT(sd.x(), 0.06);
+  EXPECT_LT(max_dev, 6 * sd.maxCoeff());
 }
 
 TEST(SimulatorImu, IntegratedImuReproducesTruthVelocity) {
