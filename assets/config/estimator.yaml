@@ -43,8 +43,9 @@ wheel_v_n: -1
 wheel_w_n: -1
 
 # initialization
-init_still_acc_std: 0.08       # m/s^2
-init_still_gyr_max: 0.03       # rad/s
+init_still_acc_std: 0.05       # acc spread above the noise floor, m/s^2
+init_still_gyr_std: 0.01       # gyro spread above the noise floor, rad/s
+init_still_gyr_max: 0.05       # |mean gyro|, rad/s
 init_still_wheel_mps: 0.01     # m/s
 init_still_parallax_px: 0.5    # px at focal 600
 init_still_time_s: 0.5         # s

@@ -228,6 +228,7 @@ void Estimator::afterFeatures(std::unique_ptr<Frame> f, const FrameFeatures& ff,
     emit(window_[n - 2].t_ns, "keyframe",
          {{"parallax_px", kd.parallax_px}, {"tracked", continued}, {"reason", kd.reason}});
   double solve_ms = 0;
+  build_ms_ = marg_ms_ = 0;
   if (!initialized_) {
     if (tryInitialize()) {
       solve_ms = optimize();
@@ -248,10 +249,15 @@ void Estimator::afterFeatures(std::unique_ptr<Frame> f, const FrameFeatures& ff,
   }
   if (initialized_) {
     online_.emplace_back(window_.back().t_ns, bodyPose(window_.back()));
-    if (window_.size() > static_cast<std::size_t>(opt_.window_size)) slide(kd.keyframe);
+    if (window_.size() > static_cast<std::size_t>(opt_.window_size)) {
+      const auto t0 = std::chrono::steady_clock::now();
+      slide(kd.keyframe);
+      marg_ms_ = msSince(t0);
+    }
   }
   if (!window_.empty()) fm_.removeLost(window_.back().id);
-  timings_.push_back({ff.t_ns, frontend_ms, solve_ms, 0.0});
+  timings_.push_back({ff.t_ns, frontend_ms, solve_ms, 0.0, marg_ms_, build_ms_});
+  marg_ms_ = build_ms_ = 0;
 }
 
 std::vector<std::pair<TimeNs, Pose>> Estimator::trajectory() const {

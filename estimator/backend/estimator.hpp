@@ -33,7 +33,9 @@ class Estimator {
  public:
   struct FrameTiming {
     TimeNs t_ns;
-    double frontend_ms, solve_ms, total_ms;
+    double frontend_ms, solve_ms, total_ms;  // tracker, ceres::Solve, whole frame (wall ms)
+    double marginalize_ms = 0;               // window sliding incl. the Schur complement
+    double build_ms = 0;                     // problem assembly
   };
   /// Sizes of the state, for memory checks.
   struct StateCounts {
@@ -89,7 +91,7 @@ class Estimator {
   bool tryStationary(bool* still);  // *still: the robot stands still (maybe not long enough)
   bool tryVisual();
   void alignWorld();
-  double optimize();
+  double optimize();  // returns solve ms; adds assembly time to build_ms_
   void removeOutliers();
   std::string detectFailure(const Pose& prev_newest) const;
   void reset(const std::string& reason);
@@ -124,6 +126,7 @@ class Estimator {
   std::vector<std::pair<TimeNs, Pose>> online_;
   std::vector<Event> events_;
   std::vector<FrameTiming> timings_;
+  double build_ms_ = 0, marg_ms_ = 0;  // of the frame being processed
 };
 
 }  // namespace gf

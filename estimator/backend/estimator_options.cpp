@@ -14,7 +14,8 @@ namespace {
   X(huber) X(outlier_reproj_px) X(min_depth_m) X(max_depth_m) X(depth_noise_k) X(depth_noise_c)               \
   X(max_landmarks) X(min_obs_for_landmark) X(use_wheel) X(use_depth) X(imu_gyro_for_wheel)   \
   X(use_planar) X(roll_n) X(pitch_n) X(zpw_n) X(estimate_extrinsic) X(acc_n) X(gyr_n)        \
-  X(acc_w) X(gyr_w) X(wheel_v_n) X(wheel_w_n) X(init_still_acc_std) X(init_still_gyr_max)    \
+  X(acc_w) X(gyr_w) X(wheel_v_n) X(wheel_w_n) X(init_still_acc_std) X(init_still_gyr_std)        \
+  X(init_still_gyr_max)    \
   X(init_still_wheel_mps) X(init_still_parallax_px) X(init_still_time_s)                     \
   X(init_visual_min_frames) X(init_min_depth_points) X(fail_max_ba) X(fail_max_bg)           \
   X(fail_max_jump_m) X(fail_min_features)

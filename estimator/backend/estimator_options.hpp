@@ -47,8 +47,9 @@ struct EstimatorOptions {
   double acc_n = -1, gyr_n = -1, acc_w = -1, gyr_w = -1;  // as gf::Calibration
   double wheel_v_n = -1, wheel_w_n = -1;                   // as gf::Calibration
   // --- initialization ---
-  double init_still_acc_std = 0.08;    // accelerometer norm std below -> still, m/s^2
-  double init_still_gyr_max = 0.03;    // mean |gyro| below -> still, rad/s
+  double init_still_acc_std = 0.05;    // acc spread allowed above the noise floor, m/s^2
+  double init_still_gyr_std = 0.01;    // gyro spread allowed above the noise floor, rad/s
+  double init_still_gyr_max = 0.05;    // |mean gyro| (bias + rotation) below -> still, rad/s
   double init_still_wheel_mps = 0.01;  // mean |wheel v| below -> still, m/s
   double init_still_parallax_px = 0.5; // mean parallax below -> still, px at focal 600
   double init_still_time_s = 0.5;      // stillness needed for stationary init, s

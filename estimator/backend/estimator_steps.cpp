@@ -1,5 +1,6 @@
 // Estimator steps: initialization, optimization, outlier rejection, failure detection, reset
 // and window sliding (the per-frame flow lives in estimator.cpp).
+#include <chrono>
 #include <cmath>
 
 #include <ceres/problem.h>
@@ -32,7 +33,8 @@ bool Estimator::tryStationary(bool* still) {
   int common = 0;
   const double par = 600.0 * fm_.meanParallax(window_.front().id, window_.back().id, &common);
   int votes = 0, avail = 1;
-  votes += (s.acc_norm_std < opt_.init_still_acc_std && s.gyr_mean < opt_.init_still_gyr_max);
+  votes += imuStill(s, imu_noise_.acc_n, imu_noise_.gyr_n, calib_.imu_rate_hz, opt_.init_still_acc_std,
+                    opt_.init_still_gyr_std, opt_.init_still_gyr_max);
   if (!wheel.empty()) {
     ++avail;
     votes += s.wheel_speed < opt_.init_still_wheel_mps;
@@ -56,7 +58,7 @@ bool Estimator::tryStationary(bool* still) {
   initialized_ = true;
   emit(window_.back().t_ns, "initialized",
        {{"mode", "stationary"}, {"time_s", toSec(window_.back().t_ns - init_start_ns_)},
-        {"acc_std", s.acc_norm_std}, {"parallax_px", par}});
+        {"acc_std", s.acc_std}, {"gyr_std", s.gyr_std}, {"wheel_mps", s.wheel_speed}, {"parallax_px", par}});
   return true;
 }
 
@@ -103,9 +105,11 @@ void Estimator::alignWorld() {
 }
 
 double Estimator::optimize() {
+  const auto t0 = std::chrono::steady_clock::now();
   last_landmarks_ = selectLandmarks(fm_, opt_.max_landmarks, opt_.min_obs_for_landmark);
   ceres::Problem problem;
   buildProblem(problem, ctx_, window_, fm_, last_landmarks_, prior_);
+  build_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const SolveSummary s = solveProblem(problem, opt_);
   emit(window_.back().t_ns, "solver",
        {{"iterations", s.iterations}, {"ms", s.ms}, {"cost", s.final_cost},

@@ -13,29 +13,35 @@ StillnessStats stillnessStats(const std::vector<ImuSample>& imu,
   s.n_imu = static_cast<int>(imu.size());
   s.n_wheel = static_cast<int>(wheel.size());
   if (!imu.empty()) {
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    double sum_n = 0, sum_n2 = 0, sum_g = 0;
+    Eigen::Vector3d ma = Eigen::Vector3d::Zero(), mg = Eigen::Vector3d::Zero();
     for (const auto& m : imu) {
-      mean += m.acc;
-      const double n = m.acc.norm();
-      sum_n += n;
-      sum_n2 += n * n;
-      sum_g += m.gyro.norm();
+      ma += m.acc;
+      mg += m.gyro;
     }
     const double N = static_cast<double>(imu.size());
-    mean /= N;
-    s.acc_norm_std = std::sqrt(std::max(0.0, sum_n2 / N - (sum_n / N) * (sum_n / N)));
-    s.gyr_mean = sum_g / N;
-    double ang2 = 0;
-    const Eigen::Vector3d mdir = mean.normalized();
-    for (const auto& m : imu) ang2 += (m.acc.normalized() - mdir).squaredNorm();
-    s.acc_dir_std = std::sqrt(ang2 / N);
+    ma /= N;
+    mg /= N;
+    double va = 0, vg = 0;
+    for (const auto& m : imu) {
+      va += (m.acc - ma).squaredNorm();
+      vg += (m.gyro - mg).squaredNorm();
+    }
+    s.acc_std = std::sqrt(va / N);
+    s.gyr_std = std::sqrt(vg / N);
+    s.gyr_mean = mg.norm();
     s.duration_s = toSec(imu.back().t_ns - imu.front().t_ns);
   }
   double sum_v = 0;
   for (const auto& w : wheel) sum_v += std::abs(w.v_mps);
   s.wheel_speed = wheel.empty() ? 0.0 : sum_v / static_cast<double>(wheel.size());
   return s;
+}
+
+bool imuStill(const StillnessStats& s, double acc_n, double gyr_n, double rate_hz,
+              double acc_excess, double gyr_excess, double gyr_max) {
+  const double k = std::sqrt(3.0 * rate_hz);
+  return s.n_imu >= 10 && s.acc_std < k * acc_n + acc_excess && s.gyr_std < k * gyr_n + gyr_excess &&
+         s.gyr_mean < gyr_max;
 }
 
 StationaryInit stationaryInit(const std::vector<ImuSample>& imu) {

@@ -14,9 +14,9 @@ namespace gf {
 
 /// Statistics over an interval used to decide whether the robot stands still.
 struct StillnessStats {
-  double acc_norm_std = 0;   // std of |acc|, m/s^2
-  double acc_dir_std = 0;    // std of the acc direction (rad, small angle)
-  double gyr_mean = 0;       // mean |gyro|, rad/s
+  double acc_std = 0;        // sqrt(mean |acc - mean acc|^2) (all axes), m/s^2
+  double gyr_std = 0;        // sqrt(mean |gyro - mean gyro|^2), rad/s
+  double gyr_mean = 0;       // |mean gyro| (bias + slow rotation), rad/s
   double wheel_speed = 0;    // mean |v| of the wheel samples, m/s (0 when none)
   int n_imu = 0;
   int n_wheel = 0;
@@ -25,6 +25,11 @@ struct StillnessStats {
 
 StillnessStats stillnessStats(const std::vector<ImuSample>& imu,
                               const std::vector<WheelSample>& wheel);
+
+/// IMU vote: the spreads stay within the white-noise floor (sqrt(3) n sqrt(rate), n the noise
+/// density) plus the given excess, and the mean rotation rate below gyr_max.
+bool imuStill(const StillnessStats& s, double acc_n, double gyr_n, double rate_hz,
+              double acc_excess, double gyr_excess, double gyr_max);
 
 struct StationaryInit {
   Eigen::Quaterniond R_w_i = Eigen::Quaterniond::Identity();  // gravity aligned, yaw 0

@@ -31,14 +31,17 @@ TEST(Estimator, VisualInitAndAccurateTrajectory) {
   const double e = test::ate(scene, est.trajectory());
   std::printf("ATE visual-init run: %.4f m over %zu poses\n", e, est.trajectory().size());
   EXPECT_LT(e, 0.05);
-  std::vector<double> tot, sol;
+  std::vector<double> tot, sol, mar, bld;
   for (const auto& t : est.timings()) {
     tot.push_back(t.total_ms);
     sol.push_back(t.solve_ms);
+    mar.push_back(t.marginalize_ms);
+    bld.push_back(t.build_ms);
   }
-  std::sort(tot.begin(), tot.end());
-  std::sort(sol.begin(), sol.end());
-  std::printf("median per frame: total %.2f ms, solve %.2f ms\n", tot[tot.size() / 2], sol[sol.size() / 2]);
+  for (auto* v : {&tot, &sol, &mar, &bld}) std::sort(v->begin(), v->end());
+  const std::size_t m = tot.size() / 2;
+  std::printf("median per frame: total %.2f ms, solve %.2f, marginalize %.2f, build %.2f ms\n",
+              tot[m], sol[m], mar[m], bld[m]);
 }
 
 TEST(Estimator, StationaryInitGravity) {
