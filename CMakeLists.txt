@@ -50,6 +50,13 @@ add_subdirectory(sim)
 add_subdirectory(scenarios)
 add_subdirectory(tools)
 
+if(GF_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(render_bench bench/render_bench.cpp)
+  target_link_libraries(render_bench PRIVATE gf_sim benchmark::benchmark)
+  target_compile_definitions(render_bench PRIVATE GF_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}")
+endif()
+
 if(GF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

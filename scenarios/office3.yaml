@@ -25,7 +25,7 @@ estimator:
   config: config/estimator.yaml
   baselines: [wheel_odometry, gyro_wheel, eskf]
 checks:
-  accuracy: {ate_rmse_max: 0.10, drift_pct_max: 0.5, align: se3}
+  accuracy: {ate_rmse_max: 0.10, ate_pct_max: 0.5, align: se3}
   init: {mode: visual, time_max_s: 1.5}
   baselines: {must_beat: [wheel_odometry]}
 # --quick (CI): 320x240 camera, first 20 s of the route; same bounds.

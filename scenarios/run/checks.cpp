@@ -33,6 +33,8 @@ std::vector<CheckResult> evaluateChecks(const Checks& checks, const nlohmann::js
     out.push_back(upperBound("accuracy.ate_rmse_m", field(metrics, "ate_rmse_m"), a.ate_rmse_max, "m"));
   if (a.drift_pct_max >= 0)
     out.push_back(upperBound("accuracy.drift_pct", field(metrics, "drift_pct"), a.drift_pct_max, "%"));
+  if (a.ate_pct_max >= 0)
+    out.push_back(upperBound("accuracy.ate_pct", field(metrics, "ate_pct"), a.ate_pct_max, "%"));
   if (a.rpe_1m_max >= 0)
     out.push_back(upperBound("accuracy.rpe_1m_m", field(metrics, "rpe_1m_m"), a.rpe_1m_max, "m"));
   if (!checks.init.mode.empty()) {

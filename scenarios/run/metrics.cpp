@@ -21,6 +21,7 @@ nlohmann::json accuracyMetrics(const std::vector<StampedPose>& gt, const std::ve
     m["ate_max_m"] = r.ate_trans_m.max;
     m["matched_poses"] = r.matched;
     m["distance_m"] = r.matched_length_m;
+    if (r.matched_length_m > 0) m["ate_pct"] = 100.0 * r.ate_trans_m.rmse / r.matched_length_m;
     for (const auto& rpe : r.rpe) {
       const std::string unit = rpe.unit == eval::RpeUnit::Metres ? "m" : "s";
       if (rpe.trans_m.count > 0)

@@ -89,9 +89,11 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
   rec.events = std::move(events);
   for (const auto& [t, T] : estimator.trajectory()) rec.estimate.push_back({toSec(t), T});
   for (const auto& ft : estimator.timings()) rec.timings.push_back(ft);
+  // Baselines report the IMU frame; the ground truth is the body frame: T_w_b = T_w_i * T_i_b.
+  const Pose T_i_b = source.calibration().T_b_i.inverse();
   for (auto& b : baselines) {
-    std::vector<StampedPose> traj;
-    for (const auto& [t, T] : b->trajectory()) traj.push_back({toSec(t), T});
+    std::vector<StampedPose> traj = b->trajectory();
+    for (auto& p : traj) p.T = p.T * T_i_b;
     rec.baselines.emplace_back(b->name(), std::move(traj));
   }
   if (writer) {

@@ -8,6 +8,7 @@
 
 #include "estimator/backend/estimator.hpp"
 #include "estimator/io/dataset_reader.hpp"
+#include "estimator/io/strict_yaml.hpp"
 #include "scenarios/core/data_paths.hpp"
 #include "scenarios/run/metrics.hpp"
 #include "tools/cli/commands.hpp"
