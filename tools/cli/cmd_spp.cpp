@@ -1,0 +1,116 @@
+// groundfusion spp --obs OBS --nav NAV --out POS.csv [--mask-deg 15] [--truth-ecef X,Y,Z]:
+// single-point positioning of every epoch of a RINEX observation file with broadcast
+// ephemerides; one CSV row per epoch (invalid epochs: nan values and the reason in `status`).
+// With --truth-ecef, prints the horizontal / vertical RMS error against that position.
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "estimator/gnss/geodesy.hpp"
+#include "estimator/gnss/gnss_time.hpp"
+#include "estimator/gnss/rinex_nav.hpp"
+#include "estimator/gnss/rinex_obs.hpp"
+#include "estimator/gnss/spp.hpp"
+#include "estimator/io/atomic_file.hpp"
+#include "tools/cli/commands.hpp"
+
+namespace gf::cli {
+namespace {
+
+struct SppArgs {
+  std::string obs;
+  std::vector<std::string> navs;
+  std::string out;
+  double mask_deg = 15.0;
+  std::vector<double> truth;
+};
+
+constexpr const char* kHeader =
+    "gps_week,tow_s,x_ecef_m,y_ecef_m,z_ecef_m,lat_deg,lon_deg,height_m,n_sats,pdop,hdop,vdop,"
+    "gdop,clk_gps_m,clk_gal_m,clk_bds_m,vx_ecef_mps,vy_ecef_mps,vz_ecef_mps,clk_drift_mps,"
+    "n_excluded,raim_ok,status";
+
+double clockOf(const gnss::SppResult& r, GnssSystem s) {
+  const auto it = r.clock_bias_m.find(s);
+  return it == r.clock_bias_m.end() ? NAN : it->second;
+}
+
+std::string row(const gnss::SppResult& r) {
+  const gnss::WeekTow wt = gnss::toWeekTow(r.gps_time_s);
+  if (!r.valid) return fmt::format("{},{:.3f}{},{}", wt.week, wt.tow_s, std::string(",nan", 4 * 20), r.status);
+  const double nan_v = NAN;
+  const Eigen::Vector3d& v = r.vel_valid ? r.vel_ecef_mps : Eigen::Vector3d::Constant(nan_v);
+  return fmt::format(
+      "{},{:.3f},{:.4f},{:.4f},{:.4f},{:.9f},{:.9f},{:.4f},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},"
+      "{:.3f},{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{}",
+      wt.week, wt.tow_s, r.pos_ecef_m.x(), r.pos_ecef_m.y(), r.pos_ecef_m.z(), r.llh.lat_rad * 180 / M_PI,
+      r.llh.lon_rad * 180 / M_PI, r.llh.height_m, r.n_sats, r.pdop, r.hdop, r.vdop, r.gdop,
+      clockOf(r, GnssSystem::GPS), clockOf(r, GnssSystem::Galileo), clockOf(r, GnssSystem::BeiDou),
+      v.x(), v.y(), v.z(), r.vel_valid ? r.clock_drift_mps : nan_v, r.n_excluded, r.raim_ok ? 1 : 0, r.status);
+}
+
+void printTruthStats(const std::vector<gnss::SppResult>& sols, const Eigen::Vector3d& truth) {
+  double h2 = 0.0, v2 = 0.0;
+  int n = 0;
+  for (const auto& s : sols) {
+    if (!s.valid) continue;
+    const Eigen::Vector3d enu = gnss::ecefToEnu(s.pos_ecef_m, truth);
+    h2 += enu.head<2>().squaredNorm();
+    v2 += enu.z() * enu.z();
+    ++n;
+  }
+  if (n == 0) return;
+  std::cout << fmt::format("vs truth: horizontal RMS {:.3f} m, vertical RMS {:.3f} m over {} epochs\n",
+                           std::sqrt(h2 / n), std::sqrt(v2 / n), n);
+}
+
+int runSpp(const SppArgs& a) {
+  gnss::NavData nav;
+  for (const auto& p : a.navs) gnss::mergeNav(nav, gnss::readRinexNav(p));
+  const gnss::ObsData obs = gnss::readRinexObs(a.obs);
+  gnss::SppOptions opt;
+  opt.elevation_mask_deg = a.mask_deg;
+  std::vector<gnss::SppResult> sols;
+  Eigen::Vector3d seed = Eigen::Vector3d::Zero();  // last valid position seeds the next epoch
+  for (const auto& ep : obs.epochs) {
+    sols.push_back(gnss::solveSpp(ep, nav, opt, seed.isZero() ? nullptr : &seed));
+    seed = sols.back().valid ? sols.back().pos_ecef_m : Eigen::Vector3d::Zero();
+  }
+  writeFileAtomically(a.out, [&](std::ostream& out) {
+    out << kHeader << "\n";
+    for (const auto& s : sols) out << row(s) << "\n";
+  });
+  int valid = 0;
+  for (const auto& s : sols) valid += s.valid ? 1 : 0;
+  std::cout << fmt::format("{}: {} of {} epochs solved -> {}\n", a.obs, valid, sols.size(), a.out);
+  if (a.truth.size() == 3) printTruthStats(sols, Eigen::Vector3d(a.truth[0], a.truth[1], a.truth[2]));
+  return 0;
+}
+
+void setupSpp(CLI::App& app, int& rc) {
+  auto a = std::make_shared<SppArgs>();
+  CLI::App* cmd = app.add_subcommand("spp", "Single-point positioning of a RINEX observation file");
+  cmd->add_option("--obs", a->obs, "RINEX 2.1x/3.0x observation file")->required();
+  cmd->add_option("--nav", a->navs, "RINEX navigation file (repeatable)")->required();
+  cmd->add_option("--out", a->out, "output CSV, one row per epoch")->required();
+  cmd->add_option("--mask-deg", a->mask_deg, "elevation mask, deg (default 15)");
+  cmd->add_option("--truth-ecef", a->truth, "known position X,Y,Z (m): print RMS errors")
+      ->delimiter(',')->expected(3);
+  cmd->callback([a, &rc] {
+    try {
+      rc = runSpp(*a);
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      rc = 2;
+    }
+  });
+}
+
+}  // namespace
+}  // namespace gf::cli
+
+GF_REGISTER_COMMAND(spp, gf::cli::setupSpp);
