@@ -92,7 +92,15 @@ void Estimator::feedFeatures(const FrameFeatures& ff) {
 }
 
 void Estimator::processPending() {
-  while (!pending_.empty() && !imu_buf_.empty() && imu_buf_.back().t_ns >= pending_.front().t_ns) {
+  // An image waits for the IMU to pass its time; after an IMU outage of more than
+  // kMaxImageWaitNs it is processed with the IMU held at its last value.
+  constexpr TimeNs kMaxImageWaitNs = 500'000'000;
+  auto ready = [this]() {
+    if (pending_.empty() || imu_buf_.empty()) return false;
+    return imu_buf_.back().t_ns >= pending_.front().t_ns ||
+           pending_.back().t_ns - pending_.front().t_ns > kMaxImageWaitNs;
+  };
+  while (ready()) {
     Pending p = std::move(pending_.front());
     pending_.pop_front();
     if (!window_.empty() && p.t_ns <= window_.back().t_ns) continue;  // stale image

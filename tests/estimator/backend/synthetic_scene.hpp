@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 #include <set>
+#include <type_traits>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -63,6 +64,7 @@ class Scene {
     }
   }
   const Calibration& calib() const { return calib_; }
+  const std::vector<Eigen::Vector3d>& points() const { return pts_; }
 
   /// Arc length travelled at t, m.
   double arc(double t) const {
@@ -145,8 +147,9 @@ class Scene {
   }
 
   /// Feed the whole run to `est` in time order; calls `each_frame` after every image.
-  template <class F>
-  void run(Estimator& est, F each_frame) {
+  /// With `image` set, images come from image(t) through feedFrame() (the real tracker).
+  template <class F, class I = std::nullptr_t>
+  void run(Estimator& est, F each_frame, I image = nullptr) {
     const TimeNs end = toNs(o_.duration_s);
     const TimeNs di = toNs(1.0 / 200), dw = toNs(1.0 / 25), dc = toNs(1.0 / 15);
     TimeNs ti = 0, tw = 0, tc = toNs(0.02);
@@ -154,7 +157,12 @@ class Scene {
       const TimeNs t = std::min({ti, tw, tc});
       if (t == ti) { est.feedImu(imu(toSec(ti))); ti += di; }
       else if (t == tw) { est.feedWheel(wheel(toSec(tw))); tw += dw; }
-      else { est.feedFeatures(features(toSec(tc))); tc += dc; each_frame(toSec(tc - dc)); }
+      else {
+        if constexpr (std::is_same_v<I, std::nullptr_t>) est.feedFeatures(features(toSec(tc)));
+        else est.feedFrame(image(toSec(tc)));
+        tc += dc;
+        each_frame(toSec(tc - dc));
+      }
     }
   }
 
