@@ -23,11 +23,11 @@ sensors:
   wheel: {rate_hz: 25}
 estimator:
   config: config/estimator.yaml
-  baselines: [wheel_odometry, gyro_wheel, eskf]
+  baselines: [wheel_odometry, gyro_wheel, eskf, vio_no_wheel]
 checks:
   accuracy: {ate_rmse_max: 0.10, ate_pct_max: 0.5, align: se3}
   init: {mode: visual, time_max_s: 1.5}
-  baselines: {must_beat: [wheel_odometry]}
+  baselines: {must_beat: [wheel_odometry, vio_no_wheel]}
 # --quick (CI): 320x240 camera, first 20 s of the route; same bounds.
 quick:
   duration: 20

@@ -1,8 +1,11 @@
 #include "scenarios/core/scenario.hpp"
 
+#include <algorithm>
 #include <filesystem>
 
+#include "estimator/baselines/baseline.hpp"
 #include "scenarios/core/data_paths.hpp"
+#include "scenarios/run/variants.hpp"
 #include "scenarios/core/scenario_parse.hpp"
 
 namespace gf {
@@ -58,7 +61,17 @@ void parseEstimator(StrictMap m, Scenario& s) {
   if (m.has("baselines")) {
     const YAML::Node l = m.raw("baselines");
     if (!l.IsSequence()) m.fail(l, "key 'estimator.baselines': expected a list of names");
-    for (const auto& n : l) s.baselines.push_back(n.as<std::string>());
+    std::vector<std::string> known = baselineNames();
+    for (const auto& v : variantNames()) known.push_back(v);
+    for (const auto& n : l) {
+      const std::string name = n.as<std::string>();
+      if (std::find(known.begin(), known.end(), name) == known.end()) {
+        std::string list;
+        for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+        m.fail(n, "key 'estimator.baselines': unknown baseline '" + name + "', expected one of: " + list);
+      }
+      s.baselines.push_back(name);
+    }
   }
   m.finish();
 }
@@ -109,6 +122,10 @@ Scenario loadScenario(const std::string& path, bool quick, const std::vector<std
       c.accuracy.ate_pct_max < 0 &&
       c.init.mode.empty() && c.init.time_max_s < 0 && c.baselines.must_beat.empty())
     top.fail(root, "key 'checks': expected at least one check (a scenario that cannot fail checks nothing)");
+  for (const auto& name : c.baselines.must_beat)
+    if (std::find(s.baselines.begin(), s.baselines.end(), name) == s.baselines.end())
+      top.fail(root["checks"], "key 'checks.baselines.must_beat': '" + name +
+                                   "' is not listed in estimator.baselines (it would never run)");
   s.effective = YAML::Clone(root);
   return s;
 }

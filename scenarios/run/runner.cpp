@@ -8,6 +8,7 @@
 #include "scenarios/core/data_paths.hpp"
 #include "scenarios/run/progress.hpp"
 #include "scenarios/run/run_outputs.hpp"
+#include "scenarios/run/variants.hpp"
 #include "sim/dataset/dataset_writer.hpp"
 
 namespace gf {
@@ -63,8 +64,19 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
       loadEstimatorOptions(estimatorConfigPath(scenario), scenario.estimator_overrides);
   Estimator estimator(est_opts, source.calibration());
   std::vector<std::unique_ptr<Baseline>> baselines;
+  std::vector<std::pair<std::string, std::unique_ptr<Estimator>>> variants;
   if (opts.baselines)
-    for (const auto& name : scenario.baselines) baselines.push_back(makeBaseline(name, source.calibration()));
+    for (const auto& name : scenario.baselines) {
+      if (!isEstimatorVariant(name)) {
+        baselines.push_back(makeBaseline(name, source.calibration()));
+        continue;
+      }
+      auto sets = scenario.estimator_overrides;
+      for (const auto& o : variantOverrides(name)) sets.push_back(o);
+      variants.emplace_back(name, std::make_unique<Estimator>(
+                                      loadEstimatorOptions(estimatorConfigPath(scenario), sets),
+                                      source.calibration()));
+    }
   std::unique_ptr<sim::DatasetWriter> writer;
   if (!opts.record_dir.empty())
     writer = std::make_unique<sim::DatasetWriter>(opts.record_dir, source.calibration());
@@ -79,6 +91,10 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
     rec.estimator_ms += msSince(t0);
     for (auto& e : estimator.drainEvents()) events.push_back(std::move(e));
     for (auto& b : baselines) b->feed(m);
+    for (auto& v : variants) {
+      v.second->feed(m);
+      v.second->drainEvents();
+    }
     rec.sim_time_s = toSec(timeOf(m));
   }, opts.progress, scenario.name);
   rec.wall_ms = msSince(wall0);
@@ -95,6 +111,11 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
     std::vector<StampedPose> traj = b->trajectory();
     for (auto& p : traj) p.T = p.T * T_i_b;
     rec.baselines.emplace_back(b->name(), std::move(traj));
+  }
+  for (auto& [name, est] : variants) {
+    std::vector<StampedPose> traj;
+    for (const auto& [t, T] : est->trajectory()) traj.push_back({toSec(t), T});
+    rec.baselines.emplace_back(name, std::move(traj));
   }
   if (writer) {
     writer->writeTruth(toTruthSamples(rec.truth));

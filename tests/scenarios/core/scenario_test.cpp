@@ -99,7 +99,7 @@ TEST_F(ScenarioFile, SetOverridesAnyKey) {
 
 TEST_F(ScenarioFile, UnknownKeyNamesFileLineAndKey) {
   const std::string e = error(replaced(kValid, "  imu: {rate_hz: 400}", "  imu: {rate_hz: 400, bogus: 1}"));
-  EXPECT_NE(e.find(path_ + ":14:"), std::string::npos) << e;
+  EXPECT_NE(e.find(path_ + ":13:"), std::string::npos) << e;  // the imu line
   EXPECT_NE(e.find("sensors.imu.bogus"), std::string::npos) << e;
 }
 
@@ -131,6 +131,13 @@ TEST_F(ScenarioFile, RejectsAScenarioWithoutChecks) {
   const std::string e = error(replaced(replaced(kValid, "  accuracy: {ate_rmse_max: 0.1}\n", ""),
                                        "  init: {mode: visual}\n", ""));
   EXPECT_NE(e.find("at least one check"), std::string::npos) << e;
+}
+
+TEST_F(ScenarioFile, RejectsUnknownBaselineAndUnrunComparison) {
+  EXPECT_NE(error(replaced(kValid, "baselines: [wheel_odometry]", "baselines: [magic]")).find("unknown baseline 'magic'"),
+            std::string::npos);
+  const std::string e = error(replaced(kValid, "  init: {mode: visual}", "  baselines: {must_beat: [eskf]}"));
+  EXPECT_NE(e.find("'eskf' is not listed"), std::string::npos) << e;
 }
 
 TEST_F(ScenarioFile, NonGatingNeedsAReason) {

@@ -1,0 +1,36 @@
+#include "scenarios/run/variants.hpp"
+
+#include <map>
+
+#include "estimator/io/strict_yaml.hpp"
+
+namespace gf {
+namespace {
+
+const std::map<std::string, std::vector<std::string>>& table() {
+  static const std::map<std::string, std::vector<std::string>> t = {
+      {"vio_no_wheel", {"use_wheel=false"}},              // VINS-RGBD-like: no wheel factors
+      {"raw_wheel_yaw", {"imu_gyro_for_wheel=false"}},    // wheel factor with the wheel's own yaw rate
+      {"no_depth", {"use_depth=false"}},                  // monocular-style landmarks
+      {"no_planar", {"use_planar=false"}},                // without the ground-robot constraint
+  };
+  return t;
+}
+
+}  // namespace
+
+bool isEstimatorVariant(const std::string& name) { return table().count(name) > 0; }
+
+std::vector<std::string> variantOverrides(const std::string& name) {
+  const auto it = table().find(name);
+  if (it == table().end()) throw InputError("unknown estimator variant '" + name + "'");
+  return it->second;
+}
+
+std::vector<std::string> variantNames() {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : table()) out.push_back(k);
+  return out;
+}
+
+}  // namespace gf
