@@ -32,6 +32,28 @@ int countSet(const std::vector<unsigned char>& s) {
   return static_cast<int>(std::count(s.begin(), s.end(), static_cast<unsigned char>(1)));
 }
 
+// Shi-Tomasi corners in the free area of the mask, at least min_dist from each other (OpenCV)
+// and from every existing feature (checked exactly: the mask circles are rasterised).
+std::vector<cv::Point2f> detectCorners(const cv::Mat& gray, const cv::Mat& mask, int want,
+                                       double quality, int min_dist,
+                                       const std::vector<cv::Point2f>& existing) {
+  std::vector<cv::Point2f> corners, out;
+  cv::goodFeaturesToTrack(gray, corners, want, quality, min_dist, mask);
+  const float d2min = static_cast<float>(min_dist) * static_cast<float>(min_dist);
+  for (const cv::Point2f& c : corners) {
+    bool free = true;
+    for (const cv::Point2f& e : existing) {
+      const cv::Point2f d = c - e;
+      if (d.x * d.x + d.y * d.y < d2min) {
+        free = false;
+        break;
+      }
+    }
+    if (free) out.push_back(c);
+  }
+  return out;
+}
+
 }  // namespace
 
 FeatureTracker::FeatureTracker(const TrackerOptions& opt, const CameraModel& cam)
@@ -138,12 +160,17 @@ std::vector<unsigned char> FeatureTracker::kltForward(const std::vector<cv::Mat>
 
 namespace {
 
-// Track cur -> prev (seeded with prev) and clear status where the round trip misses by more
-// than max_px. Returns the number of rejected tracks.
+// Track cur -> prev and clear status where the round trip misses prev by more than max_px.
+// The backward search is seeded like the forward one, mirrored: back_seed = cur - (fwd_seed -
+// prev), i.e. at cur itself when the forward track started at prev, so that the check does not
+// start at the answer (a seed at prev lets a wrong forward match "come back" by itself).
+// Returns the number of rejected tracks.
 int flowBackCheck(const std::vector<cv::Mat>& cur_pyr, const std::vector<cv::Mat>& prev_pyr,
-                  const std::vector<cv::Point2f>& prev_pts, const std::vector<cv::Point2f>& cur,
-                  int win, int levels, double max_px, std::vector<unsigned char>& status) {
-  std::vector<cv::Point2f> back = prev_pts;
+                  const std::vector<cv::Point2f>& prev_pts, const std::vector<cv::Point2f>& fwd_seed,
+                  const std::vector<cv::Point2f>& cur, int win, int levels, double max_px,
+                  std::vector<unsigned char>& status) {
+  std::vector<cv::Point2f> back(cur.size());
+  for (std::size_t i = 0; i < cur.size(); ++i) back[i] = cur[i] - (fwd_seed[i] - prev_pts[i]);
   std::vector<unsigned char> bstatus;
   std::vector<float> err;
   cv::calcOpticalFlowPyrLK(cur_pyr, prev_pyr, cur, back, bstatus, err, cv::Size(win, win), levels,
@@ -164,23 +191,24 @@ int flowBackCheck(const std::vector<cv::Mat>& cur_pyr, const std::vector<cv::Mat
 
 void FeatureTracker::trackExisting(const std::vector<cv::Mat>& pyr, const Eigen::Matrix3d* R_prev_cur,
                                    std::vector<Track>& out, FrameFeatures& res) {
-  std::vector<cv::Point2f> cur;
+  std::vector<cv::Point2f> prev_pts, seed, cur;
+  for (const Track& t : prev_) prev_pts.push_back(t.uv);
   std::vector<unsigned char> status;
   if (R_prev_cur) {
-    const std::vector<cv::Point2f> guess = predict(*R_prev_cur);
-    status = kltForward(pyr, &guess, cur);
+    seed = predict(*R_prev_cur);
+    status = kltForward(pyr, &seed, cur);
     const int need = std::min<int>(kMinPredictedTracks, static_cast<int>(prev_.size()));
     res.used_prediction = countSet(status) >= need;
   }
-  if (!res.used_prediction) status = kltForward(pyr, nullptr, cur);
+  if (!res.used_prediction) {
+    seed = prev_pts;
+    status = kltForward(pyr, nullptr, cur);
+  }
   res.n_lost = static_cast<int>(prev_.size()) - countSet(status);
 
-  if (opt_.flow_back) {
-    std::vector<cv::Point2f> prev_pts;
-    for (const Track& t : prev_) prev_pts.push_back(t.uv);
-    res.n_rejected_flowback = flowBackCheck(pyr, prev_pyr_, prev_pts, cur, opt_.klt_window,
+  if (opt_.flow_back)
+    res.n_rejected_flowback = flowBackCheck(pyr, prev_pyr_, prev_pts, seed, cur, opt_.klt_window,
                                             opt_.klt_levels, opt_.flow_back_max_px, status);
-  }
   std::vector<Eigen::Vector3d> a, b;
   for (std::size_t i = 0; i < prev_.size(); ++i) {
     if (!status[i]) continue;
@@ -228,8 +256,10 @@ void FeatureTracker::applyMaskAndDetect(const cv::Mat& gray, std::vector<Track>&
 
   const int want = opt_.max_features - res.n_tracked;
   if (want <= 0) return;  // note: maxCorners = 0 would mean "unlimited" in OpenCV
-  std::vector<cv::Point2f> corners;
-  cv::goodFeaturesToTrack(gray, corners, want, opt_.quality, opt_.min_distance_px, mask);
+  std::vector<cv::Point2f> existing;
+  for (const Track& t : tracks) existing.push_back(t.uv);
+  const std::vector<cv::Point2f> corners =
+      detectCorners(gray, mask, want, opt_.quality, opt_.min_distance_px, existing);
   for (const cv::Point2f& c : corners) tracks.push_back(Track{next_id_++, 1, c, Eigen::Vector3d(0, 0, 1)});
   res.n_new = static_cast<int>(corners.size());
 }

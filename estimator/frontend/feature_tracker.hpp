@@ -4,12 +4,13 @@
 // Per frame (track()):
 //   1. BGR -> gray (CV_8UC1 input is used as is), optional CLAHE.
 //   2. KLT prev -> cur (optionally seeded by a gyro rotation prediction, see track()).
-//   3. Flow-back: track cur -> prev, keep when |back - prev| <= flow_back_max_px.
+//   3. Flow-back: track cur -> prev (seeded mirrored to the forward seed, not at prev), keep
+//      when |back - prev| <= flow_back_max_px.
 //   4. F-matrix RANSAC on undistorted points re-projected with a virtual focal length.
 //   5. Spacing mask: survivors sorted by age (longest first, then id), a survivor inside the
 //      circle of an older one is dropped; then Shi-Tomasi fills up to max_features.
 //   6. Depth and velocity for every output feature.
-// Deterministic: same frames in -> same output (no RNG other than OpenCV's fixed-seed RANSAC).
+// Deterministic: same frames in -> same output (the RANSAC uses a fixed-seed std::mt19937_64).
 #pragma once
 
 #include <vector>
