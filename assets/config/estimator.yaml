@@ -34,6 +34,7 @@ roll_n: 0.05                   # rad
 pitch_n: 0.05                  # rad
 zpw_n: 0.05                    # m
 estimate_extrinsic: false
+marg_schur_landmarks: true     # fast landmark elimination in marginalization
 # noise: negative = from the calibration file
 acc_n: -1
 gyr_n: -1

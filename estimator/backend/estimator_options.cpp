@@ -13,7 +13,7 @@ namespace {
   X(linear_solver) X(max_iterations) X(max_solver_time_s) X(num_threads) X(visual_sigma_px)  \
   X(huber) X(outlier_reproj_px) X(min_depth_m) X(max_depth_m) X(depth_noise_k) X(depth_noise_c)               \
   X(max_landmarks) X(min_obs_for_landmark) X(use_wheel) X(use_depth) X(imu_gyro_for_wheel)   \
-  X(use_planar) X(roll_n) X(pitch_n) X(zpw_n) X(estimate_extrinsic) X(acc_n) X(gyr_n)        \
+  X(use_planar) X(roll_n) X(pitch_n) X(zpw_n) X(estimate_extrinsic) X(marg_schur_landmarks) X(acc_n) X(gyr_n)        \
   X(acc_w) X(gyr_w) X(wheel_v_n) X(wheel_w_n) X(init_still_acc_std) X(init_still_gyr_std)        \
   X(init_still_gyr_max)    \
   X(init_still_wheel_mps) X(init_still_parallax_px) X(init_still_time_s)                     \

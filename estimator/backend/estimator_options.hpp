@@ -43,6 +43,8 @@ struct EstimatorOptions {
   double pitch_n = 0.05;               // planar constraint std on pitch, rad
   double zpw_n = 0.05;                 // planar constraint std on z, m
   bool estimate_extrinsic = false;     // T_i_c optimised (else constant)
+  bool marg_schur_landmarks = true;    // marginalize inverse depths by scalar Schur first
+                                       // (fast path; needs the constant extrinsic)
   // Noise overrides; negative = take the value from the calibration file.
   double acc_n = -1, gyr_n = -1, acc_w = -1, gyr_w = -1;  // as gf::Calibration
   double wheel_v_n = -1, wheel_w_n = -1;                   // as gf::Calibration

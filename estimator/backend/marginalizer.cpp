@@ -4,6 +4,8 @@
 
 #include <ceres/loss_function.h>
 
+#include "estimator/backend/landmark_schur.hpp"
+
 namespace gf {
 namespace {
 
@@ -79,7 +81,16 @@ std::shared_ptr<MarginalizationInfo> marginalizeOldest(
       info->addResidualBlock(own.keep(f), nullptr, {f0.pose, f1.pose}, {0});
   if (o.use_planar)
     info->addResidualBlock(own.keep(makePlanarCost(c)), nullptr, {f0.pose, f1.pose}, {0});
-  addLandmarks(*info, own, c, w, fm, landmark_ids);
+  LandmarkPrior lp;  // must outlive marginalize()
+  if (o.marg_schur_landmarks && !o.estimate_extrinsic) {
+    lp = eliminateLandmarks(c, w, fm, landmark_ids);
+    if (lp.cost) {
+      std::vector<int> drop{0};  // blocks[0] is frame 0's pose
+      info->addResidualBlock(lp.cost.get(), nullptr, lp.blocks, drop);
+    }
+  } else {
+    addLandmarks(*info, own, c, w, fm, landmark_ids);
+  }
   try {
     info->marginalize();
   } catch (const std::runtime_error&) {
