@@ -37,11 +37,18 @@ foreach(f ${GF_SCENARIO_FILES})
     continue()
   endif()
   add_test(NAME scenario.${sname}.quick
-           COMMAND groundfusion run ${f} --quick --out ${CMAKE_BINARY_DIR}/runs/${sname}-quick)
+           COMMAND groundfusion run ${f} --quick --quiet --out ${CMAKE_BINARY_DIR}/runs/${sname}-quick)
   set_tests_properties(scenario.${sname}.quick PROPERTIES LABELS scenario TIMEOUT 1200
                        ENVIRONMENT "GF_DATA_DIR=${CMAKE_SOURCE_DIR}")
   add_test(NAME scenario.${sname}.full
-           COMMAND groundfusion run ${f} --out ${CMAKE_BINARY_DIR}/runs/${sname})
+           COMMAND groundfusion run ${f} --quiet --out ${CMAKE_BINARY_DIR}/runs/${sname})
   set_tests_properties(scenario.${sname}.full PROPERTIES LABELS scenario_full TIMEOUT 3600
                        ENVIRONMENT "GF_DATA_DIR=${CMAKE_SOURCE_DIR}")
 endforeach()
+
+# Record -> replay gives a bit-identical estimate; CLI exit codes 0/1/2 (label `scenario`).
+add_test(NAME scenario.replay_identical
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/replay_identical.sh $<TARGET_FILE:groundfusion>
+                 ${CMAKE_SOURCE_DIR}/scenarios/office3.yaml ${CMAKE_BINARY_DIR}/runs/replay_identical)
+set_tests_properties(scenario.replay_identical PROPERTIES LABELS scenario TIMEOUT 1200
+                     ENVIRONMENT "GF_DATA_DIR=${CMAKE_SOURCE_DIR}")

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Scenario test: a live run recorded to disk and replayed gives a bit-identical estimate, and the
+# CLI's exit codes follow the contract (0 pass, 1 failed check, 2 bad input with file:line).
+# Usage: replay_identical.sh GROUNDFUSION SCENARIO WORKDIR
+set -euo pipefail
+gf="$1"; scenario="$2"; work="$3"
+rm -rf "$work"; mkdir -p "$work"
+"$gf" run "$scenario" --quick --quiet --out "$work/live" --record "$work/dataset"
+"$gf" replay "$work/dataset" --scenario "$scenario" --quick --quiet --out "$work/replay"
+cmp "$work/live/trajectory.tum" "$work/replay/trajectory.tum"
+cmp "$work/live/events.jsonl" "$work/replay/events.jsonl"
+echo "replay: trajectory.tum and events.jsonl identical to the live run"
+
+# An impossible bound must fail with exit 1 and name the check.
+set +e
+"$gf" replay "$work/dataset" --scenario "$scenario" --quick --quiet --out "$work/impossible" \
+     --set checks.accuracy.ate_rmse_max=0.0001 > "$work/impossible.log" 2>&1
+rc=$?
+set -e
+[ "$rc" = 1 ] || { echo "expected exit 1 for an impossible bound, got $rc"; cat "$work/impossible.log"; exit 1; }
+grep -q "FAIL\] accuracy.ate_rmse_m" "$work/impossible.log"
+
+# A broken scenario must be rejected with exit 2 and file:line before anything runs.
+sed 's/^duration: .*/duration: soon/' "$scenario" > "$work/broken.yaml"
+set +e
+"$gf" run "$work/broken.yaml" --quiet --out "$work/broken" > "$work/broken.log" 2>&1
+rc=$?
+set -e
+[ "$rc" = 2 ] || { echo "expected exit 2 for a broken scenario, got $rc"; cat "$work/broken.log"; exit 1; }
+grep -q "broken.yaml:[0-9]*: key 'duration': expected a number" "$work/broken.log"
+[ ! -e "$work/broken/results.json" ]
+echo "exit codes: 1 for a failed check, 2 for bad input (with file:line)"
