@@ -86,3 +86,20 @@ TEST(PoseManifold, TangentIsTranslationThenLeftRotation) {
 
 }  // namespace
 }  // namespace gf
+
+// Ceres' own invariant checks need gmock (not linked by the test CMake today); enable with
+// -DGF_TEST_HAVE_GMOCK and GTest::gmock linked.
+#ifdef GF_TEST_HAVE_GMOCK
+#include <ceres/manifold_test_utils.h>
+namespace ceres {
+TEST(PoseManifold, CeresManifoldInvariants) {
+  gf::PoseManifold m;
+  Eigen::VectorXd x(7), y(7), d(6);
+  x << 1, 2, 3, 0.1, -0.2, 0.3, 0.927;
+  x.tail<4>().normalize();
+  y << -1, 0.5, 2, 0.5, 0.5, -0.5, 0.5;
+  d << 0.1, -0.2, 0.3, 0.2, 0.1, -0.3;
+  EXPECT_THAT_MANIFOLD_INVARIANTS_HOLD(m, x, d, y, 1e-9);
+}
+}  // namespace ceres
+#endif

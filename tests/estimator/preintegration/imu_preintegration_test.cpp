@@ -45,6 +45,9 @@ TEST(ImuPreintegration, NoiseFreeMatchesAnalyticRelativeMotion) {
   const Eigen::Vector3d dp_true = qi.conjugate() * (tr.p(t1) - tr.p(kT0) - tr.v(kT0) * T - 0.5 * tr.g_w * T * T);
   const Eigen::Vector3d dv_true = qi.conjugate() * (tr.v(t1) - tr.v(kT0) - tr.g_w * T);
   const Eigen::Quaterniond dq_true = qi.conjugate() * tr.q(t1);
+  std::printf("noise-free 1 s @ 200 Hz: |dp err| %.3g m, |dv err| %.3g m/s, rot err %.3g rad\n",
+              (pre.deltaP() - dp_true).norm(), (pre.deltaV() - dv_true).norm(),
+              logSO3(dq_true.conjugate() * pre.deltaQ()).norm());
   EXPECT_LT((pre.deltaP() - dp_true).norm(), 1e-3);  // brief: < 1 mm over 1 s
   EXPECT_LT((pre.deltaP() - dp_true).norm(), 1e-4);  // measured: well below
   EXPECT_LT((pre.deltaV() - dv_true).norm(), 1e-3);
@@ -160,6 +163,8 @@ TEST(ImuPreintegration, CovarianceMatchesMonteCarlo) {
   }
   S /= runs;
   const Eigen::Matrix<double, 15, 15>& P = nominal.covariance();
+  const Eigen::Matrix<double, 15, 1> ratio = S.diagonal().cwiseQuotient(P.diagonal());
+  std::printf("Monte-Carlo/propagated variance ratio: min %.3f max %.3f\n", ratio.minCoeff(), ratio.maxCoeff());
   for (int b = 0; b < 5; ++b) {
     const Eigen::Matrix3d Pb = P.block<3, 3>(3 * b, 3 * b), Sb = S.block<3, 3>(3 * b, 3 * b);
     for (int d = 0; d < 3; ++d) {
