@@ -11,7 +11,10 @@ min_tracked_for_keyframe: 20   # fewer tracked features -> keyframe
 trust_region: dogleg
 linear_solver: DENSE_SCHUR
 max_iterations: 8
-max_solver_time_s: 0.04        # 40 ms budget
+# Wall-clock budget per solve. A budget that is ever hit makes results depend on machine load,
+# so the testbed default is deterministic (max_iterations bounds the work instead); set 0.04
+# (the paper's 40 ms) for real-time deployment on a robot.
+max_solver_time_s: 10.0
 num_threads: 1                 # deterministic
 
 # visual
