@@ -1,7 +1,7 @@
 // groundfusion spp --obs OBS --nav NAV --out POS.csv [--mask-deg 15] [--truth-ecef X,Y,Z]:
 // single-point positioning of every epoch of a RINEX observation file with broadcast
 // ephemerides; one CSV row per epoch (invalid epochs: nan values and the reason in `status`).
-// With --truth-ecef, prints the horizontal / vertical RMS error against that position.
+// --systems GE restricts the constellations. With --truth-ecef, prints the horizontal / vertical RMS error against that position.
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -27,6 +27,7 @@ struct SppArgs {
   std::string out;
   double mask_deg = 15.0;
   std::vector<double> truth;
+  std::string systems = "GECJ";  // RINEX letters of the constellations to use
 };
 
 constexpr const char* kHeader =
@@ -74,6 +75,13 @@ int runSpp(const SppArgs& a) {
   const gnss::ObsData obs = gnss::readRinexObs(a.obs);
   gnss::SppOptions opt;
   opt.elevation_mask_deg = a.mask_deg;
+  opt.systems.clear();
+  for (char c : a.systems) {
+    if (c == ',' || c == '+') continue;
+    if (c != 'G' && c != 'E' && c != 'C' && c != 'J')
+      throw InputError("--systems: unsupported system '" + std::string(1, c) + "' (use G, E, C, J)");
+    opt.systems.push_back(gnss::systemFromLetter(c));
+  }
   std::vector<gnss::SppResult> sols;
   Eigen::Vector3d seed = Eigen::Vector3d::Zero();  // last valid position seeds the next epoch
   for (const auto& ep : obs.epochs) {
@@ -98,6 +106,7 @@ void setupSpp(CLI::App& app, int& rc) {
   cmd->add_option("--nav", a->navs, "RINEX navigation file (repeatable)")->required();
   cmd->add_option("--out", a->out, "output CSV, one row per epoch")->required();
   cmd->add_option("--mask-deg", a->mask_deg, "elevation mask, deg (default 15)");
+  cmd->add_option("--systems", a->systems, "constellations to use, RINEX letters (default GECJ)");
   cmd->add_option("--truth-ecef", a->truth, "known position X,Y,Z (m): print RMS errors")
       ->delimiter(',')->expected(3);
   cmd->callback([a, &rc] {

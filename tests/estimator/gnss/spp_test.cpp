@@ -58,5 +58,18 @@ TEST(SppReal, Base3034WithinMetres) {
   EXPECT_LT(r.vertical_m, 5.0);
 }
 
+// The RTKLIB reference (rnx2rtkp single, brdc iono, Saastamoinen, mask 15, GPS only:
+// horizontal 0.735 m, vertical 1.041 m RMS on SEPT): horizontal within 10 %, vertical no worse.
+TEST(SppReal, RoverSeptGpsOnlyMatchesRtklibAccuracy) {
+  GF_REQUIRE_FILE(test::sharedGnssFile("SEPT078M1.21O"));
+  SppOptions opt;
+  opt.systems = {GnssSystem::GPS};
+  const Rms r = runStation("SEPT078M1.21O", {test::kSeptX, test::kSeptY, test::kSeptZ}, opt);
+  std::printf("SEPT SPP GPS only: horizontal RMS %.3f m (RTKLIB 0.735), vertical RMS %.3f m (RTKLIB 1.041)\n",
+              r.horizontal_m, r.vertical_m);
+  EXPECT_NEAR(r.horizontal_m, 0.735, 0.0735);
+  EXPECT_LT(r.vertical_m, 1.041 * 1.1);
+}
+
 }  // namespace
 }  // namespace gf::gnss
