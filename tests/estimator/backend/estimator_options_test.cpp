@@ -22,7 +22,10 @@ TEST(EstimatorOptions, DefaultFileMatchesPaperValues) {
   EXPECT_EQ(o.trust_region, "dogleg");
   EXPECT_EQ(o.linear_solver, "DENSE_SCHUR");
   EXPECT_EQ(o.max_iterations, 8);
-  EXPECT_DOUBLE_EQ(o.max_solver_time_s, 0.04);
+  // The paper's 40 ms budget is the struct default (deployment); the testbed file disables the
+  // wall-clock budget so that results do not depend on machine load.
+  EXPECT_DOUBLE_EQ(EstimatorOptions{}.max_solver_time_s, 0.04);
+  EXPECT_GE(o.max_solver_time_s, 1.0);
   EXPECT_DOUBLE_EQ(o.huber, 1.0);
   EXPECT_TRUE(o.use_wheel && o.use_depth && o.imu_gyro_for_wheel && o.use_planar);
 }
