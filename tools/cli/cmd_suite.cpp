@@ -1,16 +1,13 @@
 // groundfusion suite: many scenarios in parallel processes; summary.md, summary.json, junit.xml.
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <map>
 
 #include "estimator/io/strict_yaml.hpp"
 #include "scenarios/report/suite_summary.hpp"
+#include "tools/cli/child_runs.hpp"
 #include "tools/cli/commands.hpp"
 
 namespace gf::cli {
@@ -44,48 +41,23 @@ std::vector<std::string> scenarioFiles(const std::vector<std::string>& inputs) {
   return files;
 }
 
-/// Starts `groundfusion run FILE --out DIR/<stem> --quiet ...` as a child; returns its pid.
-pid_t launch(const std::string& file, const SuiteArgs& a) {
-  std::vector<std::string> argv{"/proc/self/exe", "run", file, "--quiet", "--out",
-                                a.out + "/" + fs::path(file).stem().string()};
-  if (a.quick) argv.push_back("--quick");
-  for (const auto& s : a.sets) { argv.push_back("--set"); argv.push_back(s); }
-  const std::string log = a.out + "/" + fs::path(file).stem().string() + ".log";
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::FILE* f = std::freopen(log.c_str(), "w", stdout);
-    if (f) dup2(fileno(stdout), fileno(stderr));
-    std::vector<char*> cargv;
-    for (auto& s : argv) cargv.push_back(s.data());
-    cargv.push_back(nullptr);
-    execv(cargv[0], cargv.data());
-    _exit(127);
-  }
-  if (pid < 0) throw std::runtime_error("suite: fork failed");
-  return pid;
-}
-
 int runSuite(const SuiteArgs& a) {
   const auto files = scenarioFiles(a.inputs);
   fs::create_directories(a.out);
-  const auto t0 = std::chrono::steady_clock::now();
-  std::map<pid_t, std::string> running;
-  std::vector<SuiteEntry> entries;
-  std::size_t next = 0;
-  while (next < files.size() || !running.empty()) {
-    while (next < files.size() && int(running.size()) < a.jobs) {
-      running[launch(files[next], a)] = files[next];
-      ++next;
-    }
-    int status = 0;
-    const pid_t done = wait(&status);
-    if (done < 0) break;
-    const std::string file = running[done];
-    running.erase(done);
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    entries.push_back(loadSuiteEntry(file, a.out + "/" + fs::path(file).stem().string(), code));
-    std::cout << "  " << (code == 0 ? "pass" : "FAIL") << "  " << file << " (exit " << code << ")\n";
+  std::vector<ChildRun> runs;
+  for (const auto& file : files) {
+    const std::string dir = a.out + "/" + fs::path(file).stem().string();
+    ChildRun r{{"run", file, "--quiet", "--out", dir}, dir + ".log"};
+    if (a.quick) r.args.push_back("--quick");
+    for (const auto& s : a.sets) { r.args.push_back("--set"); r.args.push_back(s); }
+    runs.push_back(r);
   }
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<SuiteEntry> entries(files.size());
+  runChildren(runs, a.jobs, [&](std::size_t i, int code) {
+    entries[i] = loadSuiteEntry(files[i], runs[i].args[4], code);
+    std::cout << "  " << (code == 0 ? "pass" : "FAIL") << "  " << files[i] << " (exit " << code << ")\n";
+  });
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   writeSuiteSummary(a.out, entries, wall_s, a.jobs);
   std::cout << "suite: " << entries.size() << " scenarios in " << wall_s << " s with " << a.jobs
