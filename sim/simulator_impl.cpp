@@ -5,6 +5,7 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "sim/faults/fault_models.hpp"
 #include "sim/robot/robot_calibration.hpp"
 #include "sim/world/rng_streams.hpp"
 #include "sim/world/scene_loader.hpp"
@@ -14,10 +15,11 @@ namespace gf::sim {
 Simulator::Impl::Impl(const SimConfig& c) : cfg(c) {
   if (!(cfg.duration_s > 0)) throw std::runtime_error("sim: duration_s must be > 0");
   faults = std::make_unique<FaultInjector>(cfg.faults);
-  model = loadScene(cfg.world_path, cfg.robot_path);
+  model = loadScene(cfg.world_path, cfg.robot_path, faultModelXml(cfg));
   data.reset(mj_makeData(model.get()));
   if (!data) throw std::runtime_error("sim: mj_makeData failed (out of memory?)");
   build();
+  faults->bind(model.get(), robot->baseBodyId());
   settle();
 }
 
@@ -138,10 +140,40 @@ void Simulator::Impl::sampleImu(TimeNs t) {
 // Renders at the first physics step at or after each nominal frame time; stamped with the
 // step's time (the state actually rendered).
 void Simulator::Impl::renderIfDue(TimeNs t) {
-  if (t < toNs(static_cast<double>(next_frame) / cfg.camera.rate_hz)) return;
+  const TimeNs frame_t = toNs(static_cast<double>(next_frame) / cfg.camera.rate_hz);
+  if (t < frame_t) {
+    if (!faults->empty()) blurSubframe(t, frame_t);
+    return;
+  }
   renderer->render(model.get(), data.get(), robot->cameraId(), rgb_scratch, depth_scratch);
+  if (!faults->empty()) cameraFaults(t);
   pending.emplace_back(camera->apply(t, rgb_scratch, depth_scratch));
   while (toNs(static_cast<double>(next_frame) / cfg.camera.rate_hz) <= t) ++next_frame;
+}
+
+// Motion blur: sub-frames at frame_t - e (n-1-k)/(n-1), k = 0 .. n-2, rendered at the first
+// physics step at or after each (the frame's own render is the last, k = n-1).
+void Simulator::Impl::blurSubframe(TimeNs t, TimeNs frame_t) {
+  int n = 0;
+  const double e = faults->blurExposure(toSec(frame_t), n);
+  if (!(e > 0) || blur_k >= n - 1) return;
+  const TimeNs sub_t = frame_t - toNs(e * (n - 1 - blur_k) / (n - 1));
+  if (t < sub_t) return;
+  renderer->render(model.get(), data.get(), robot->cameraId(), sub_rgb, sub_depth);
+  blur_acc.add(sub_rgb);
+  while (blur_k < n - 1 && frame_t - toNs(e * (n - 1 - blur_k) / (n - 1)) <= t) ++blur_k;
+}
+
+// Frame-time camera faults on the noise-free render: blur mean, occlusion, darkness.
+void Simulator::Impl::cameraFaults(TimeNs t) {
+  if (blur_acc.count() > 0) {
+    blur_acc.add(rgb_scratch);
+    blur_acc.mean(rgb_scratch);
+  }
+  blur_acc.reset();
+  blur_k = 0;
+  faults->applyImage(toSec(t), rgb_scratch, depth_scratch);
+  camera->setExposureGain(faults->exposureGain(toSec(t), cfg.camera.exposure_gain));
 }
 
 // Moves every pending measurement with time <= horizon to out, in (time, type) order.
@@ -158,7 +190,7 @@ void Simulator::Impl::release(TimeNs horizon, std::vector<Measurement>& out) {
   std::vector<Measurement> batch(std::make_move_iterator(pending.begin()),
                                  std::make_move_iterator(split));
   pending.erase(pending.begin(), split);
-  faults->applySensors(batch);  // sensor-fault hook (no fault types implemented yet)
+  faults->applySensors(batch);  // sensor-fault hook (measurement drop-outs; none yet)
   for (Measurement& x : batch) out.push_back(std::move(x));
 }
 

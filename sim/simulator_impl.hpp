@@ -13,6 +13,7 @@
 #include <memory>
 #include <vector>
 
+#include "sim/faults/camera_faults.hpp"
 #include "sim/render/camera_model.hpp"
 #include "sim/render/renderer.hpp"
 #include "sim/robot/diff_drive.hpp"
@@ -67,6 +68,11 @@ struct Simulator::Impl {
 
   cv::Mat rgb_scratch, depth_scratch;  // renderer outputs
 
+  // Camera faults (used only when faults are configured).
+  ExposureAccumulator blur_acc;  // motion-blur sub-frames of the next frame
+  int blur_k = 0;                // index of the next sub-frame of the next frame
+  cv::Mat sub_rgb, sub_depth;    // sub-frame render scratch
+
  private:
   void build();
   void settle();
@@ -74,6 +80,8 @@ struct Simulator::Impl {
   void sampleState(TimeNs t);
   void sampleImu(TimeNs t);
   void renderIfDue(TimeNs t);
+  void blurSubframe(TimeNs t, TimeNs frame_t);
+  void cameraFaults(TimeNs t);
   void release(TimeNs horizon, std::vector<Measurement>& out);
 };
 

@@ -1,12 +1,21 @@
-// Fault-injection hook. Called once per physics step before the step, and once per produced
-// measurement batch. No fault type is implemented yet: construction rejects every fault with
-// "fault type X not implemented yet". Implementations land here (physics faults: friction,
-// suspension, carpet; sensor faults: occlusion, darkness, blur, dropout, GNSS blockage).
+// Fault-injection hooks of one run (types, parameters and defaults: sim/faults/fault_params.hpp;
+// the MJCF bodies the physics faults need: sim/faults/fault_models.hpp).
+//
+// Physics faults (applyPhysics, once per physics step before the step from t):
+//   wheel_slip   the wheel geoms' sliding friction is `friction` inside the window, nominal
+//                outside (the wheel geoms have contact priority, so theirs is the contact's);
+//   suspension   a weld holds the chassis `lift_m` above its pose at the window start, wheels
+//                free in the air and still driven by the route;
+//   carpet_pull  the carpet under the robot is dragged at `speed` (ramped over `ramp_s`).
+// Camera faults (queried by the simulator at each frame): occlusion (image + depth covered),
+// darkness (exposure gain), motion_blur (sub-frame renders averaged over the exposure).
+// A fault is active in [start_s, end_s); the timeline reports exactly these windows.
 #pragma once
 
 #include <vector>
 
 #include <mujoco/mujoco.h>
+#include <opencv2/core.hpp>
 
 #include "sim/sim_config.hpp"
 #include "sim/simulator.hpp"
@@ -15,22 +24,46 @@ namespace gf::sim {
 
 class FaultInjector {
  public:
-  /// Validates the fault list; throws std::runtime_error for unknown/unimplemented types or
-  /// bad windows.
+  /// Validates the fault list; throws std::runtime_error for unknown/unimplemented types,
+  /// unknown parameters or bad windows.
   explicit FaultInjector(const std::vector<FaultSpec>& faults);
 
-  /// Physics hook at scenario time t_s, before the step from t_s (may edit model parameters
-  /// and ctrl of fault bodies).
+  bool empty() const { return faults_.empty(); }
+
+  /// Looks up the wheel geoms and the fault bodies in the compiled model (built with
+  /// faultModelXml) and keeps the nominal friction. Throws when a needed element is missing.
+  void bind(const mjModel* m, int base_body);
+
+  /// Physics hook at scenario time t_s, before the step from t_s.
   void applyPhysics(mjModel* m, mjData* d, double t_s);
   /// Sensor hook: may drop or alter measurements produced in this step (in time order).
   void applySensors(std::vector<Measurement>& batch);
+
+  /// Camera exposure gain at t_s: `nominal` times every active darkness gain.
+  double exposureGain(double t_s, double nominal) const;
+  /// Motion-blur exposure (s) of a frame taken at t_s, 0 when none; subframes out.
+  double blurExposure(double t_s, int& subframes) const;
+  /// Occlusion of the noise-free render at t_s (no-op when none is active).
+  void applyImage(double t_s, cv::Mat& rgb_bgr8, cv::Mat& depth_m32f) const;
 
   /// What is injected, and when.
   const std::vector<FaultEvent>& timeline() const { return timeline_; }
 
  private:
+  bool active(const FaultSpec& f, double t_s) const { return t_s >= f.start_s && t_s < f.end_s; }
+  void applySlip(mjModel* m, double t_s);
+  void applySuspension(mjModel* m, mjData* d, double t_s);
+  void applyCarpet(mjData* d, double t_s);
+
   std::vector<FaultSpec> faults_;
   std::vector<FaultEvent> timeline_;
+  bool bound_ = false;
+  int base_ = -1;                          // robot base body
+  std::vector<int> wheel_geoms_;           // collision geoms of the wheels
+  std::vector<double> nominal_friction_;   // their sliding friction
+  int lift_mocap_ = -1, lift_weld_ = -1;   // suspension (mocap index, equality id)
+  bool lifted_ = false;
+  int carpet_act_ = -1;                    // carpet velocity actuator
 };
 
 }  // namespace gf::sim

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "sim/world/mj_handles.hpp"
 
@@ -13,6 +14,12 @@ namespace gf::sim {
 /// those would resolve relative to the world's directory.
 /// Throws std::runtime_error naming the file(s) and carrying MuJoCo's error text.
 ModelPtr loadScene(const std::string& world_path, const std::string& robot_path);
+
+/// As above, then includes each of `extra_mjcf` (complete <mujoco> documents, held in the VFS,
+/// e.g. the fault bodies of sim/faults/fault_models.hpp) after the robot. With no extras the
+/// compiled model is identical to the two-argument overload's.
+ModelPtr loadScene(const std::string& world_path, const std::string& robot_path,
+                   const std::vector<std::string>& extra_mjcf);
 
 /// Checks the physics options the robot needs: timestep <= 2 ms, implicit integrator.
 /// Throws std::runtime_error otherwise.
