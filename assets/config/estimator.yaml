@@ -62,6 +62,30 @@ fail_max_bg: 1.0               # rad/s
 fail_max_jump_m: 5.0           # m
 fail_min_features: 8
 
+# corner cases (estimator/monitors)
+# Motion classifier: stationary when >= 2 of {IMU GLRT G < beta, wheel displacement per image
+# W < eta, mean parallax V < theta}. beta = 20: G of a resting IMU averages 6 (chi2 per sample
+# in units of the calibrated per-sample noise) with std ~1 over one 15 Hz interval; 0.2 m/s^2 of
+# acceleration or 0.1 rad/s of turning already doubles it. eta, theta: the paper's 1 mm, 0.5 px.
+use_zupt: true                 # zero-velocity factors while stationary (after init)
+zupt_glrt_threshold: 20.0      # beta
+zupt_wheel_disp_m: 0.001       # eta, m per image interval
+zupt_parallax_px: 0.5          # theta, px at focal 600
+zupt_min_frames: 3             # consecutive stationary intervals before ZUPT starts
+zupt_vel_sigma: 0.01           # m/s
+zupt_pos_sigma: 0.002          # m, still relative pose
+zupt_rot_sigma: 0.002          # rad, still relative pose
+# Wheel anomaly: |dp_wheel - dp_imu| between consecutive images > epsilon -> drop wheel factor
+use_wheel_anomaly: true
+wheel_anomaly_m: 0.015         # epsilon at 15 Hz (paper 0.015-0.02 m)
+wheel_anomaly_ref_dt_s: 0.0666667  # epsilon scales linearly for longer intervals, s
+# Wheel-dynamic init: moving with too few features (or visual init failing) -> wheel + gyro
+use_wheel_dynamic_init: true
+init_wheel_min_frames: 5
+init_wheel_max_features: 20    # mean features per frame below -> too few for vision
+init_wheel_timeout_s: 3.0      # or visual init still failing after this long, s
+init_wheel_min_dist_m: 0.05    # wheel distance over the window, m
+
 tracker:
   max_features: 150
   min_distance_px: 30

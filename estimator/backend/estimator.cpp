@@ -1,6 +1,7 @@
 #include "estimator/backend/estimator.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 #include "estimator/backend/keyframe_policy.hpp"
@@ -54,6 +55,12 @@ Estimator::Estimator(const EstimatorOptions& opt, const Calibration& calib)
   ctx_.T_i_o = calib.T_i_o;
   ctx_.g_w = Eigen::Vector3d(0, 0, -calib.gravity);
   ctx_.visual_focal = 1.5 * 600.0 / opt.visual_sigma_px;
+  motion_opt_.glrt_threshold = opt.zupt_glrt_threshold;
+  motion_opt_.wheel_disp_m = opt.zupt_wheel_disp_m;
+  motion_opt_.parallax_px = opt.zupt_parallax_px;
+  motion_opt_.acc_sigma = imu_noise_.acc_n * std::sqrt(calib.imu_rate_hz);
+  motion_opt_.gyr_sigma = imu_noise_.gyr_n * std::sqrt(calib.imu_rate_hz);
+  motion_opt_.gravity = calib.gravity;
 }
 
 Estimator::~Estimator() = default;
@@ -248,6 +255,7 @@ void Estimator::afterFeatures(std::unique_ptr<Frame> f, const FrameFeatures& ff,
       window_.front().wheel.reset();
     }
   } else {
+    monitorNewest();
     const Pose prev = window_[n - 2].T_w_i();
     fm_.initDepths(window_.cameraPoses(calib_.T_i_c));
     solve_ms = optimize();

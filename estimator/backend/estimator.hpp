@@ -23,6 +23,7 @@
 #include "estimator/backend/state.hpp"
 #include "estimator/frontend/camera_model.hpp"
 #include "estimator/frontend/feature_tracker.hpp"
+#include "estimator/monitors/motion_classifier.hpp"
 #include "estimator/types/calibration.hpp"
 #include "estimator/types/event.hpp"
 #include "estimator/types/measurements.hpp"
@@ -91,6 +92,10 @@ class Estimator {
   bool tryStationary(bool* still);  // *still: the robot stands still (maybe not long enough)
   bool tryVisual();
   void alignWorld();
+  // estimator_monitors.cpp
+  bool tryWheelDynamic();
+  void monitorNewest();  // motion classifier, ZUPT flags, wheel anomaly of the newest interval
+  void dropWheel(Frame& f);
   double optimize();  // returns solve ms; adds assembly time to build_ms_
   void removeOutliers();
   std::string detectFailure(const Pose& prev_newest) const;
@@ -115,6 +120,9 @@ class Estimator {
   std::shared_ptr<MarginalizationInfo> prior_;
   std::vector<int> last_landmarks_;  // landmarks of the last solve (for marginalization)
   bool initialized_ = false;
+  MotionClassifierOptions motion_opt_;
+  bool stationary_ = false;          // ZUPT state (after initialization)
+  int still_count_ = 0;              // consecutive intervals classified stationary
   FrameId next_id_ = 1;
   TimeNs init_start_ns_ = -1;        // time of the first frame since start / reset
 

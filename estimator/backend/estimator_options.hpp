@@ -62,6 +62,27 @@ struct EstimatorOptions {
   double fail_max_bg = 1.0;            // |bg| above -> reset, rad/s
   double fail_max_jump_m = 5.0;        // translation between two frames above -> reset, m
   int fail_min_features = 8;           // fewer landmarks AND no wheel -> reset
+  // --- corner cases (estimator/monitors) ---
+  // Motion classifier / ZUPT: stationary when >= 2 of {IMU GLRT < beta, wheel displacement
+  // per image < eta, mean parallax < theta} (see monitors/motion_classifier.hpp for the choice).
+  bool use_zupt = true;                // zero-velocity factors while stationary (after init)
+  double zupt_glrt_threshold = 20.0;   // beta, dimensionless (resting mean ~6)
+  double zupt_wheel_disp_m = 0.001;    // eta, m per image interval
+  double zupt_parallax_px = 0.5;       // theta, px at focal 600
+  int zupt_min_frames = 3;             // consecutive stationary intervals before ZUPT starts
+  double zupt_vel_sigma = 0.01;        // zero-velocity factor std, m/s
+  double zupt_pos_sigma = 0.002;       // still relative-pose std on translation, m
+  double zupt_rot_sigma = 0.002;       // still relative-pose std on rotation, rad
+  // Wheel anomaly: |dp_wheel - dp_imu| between consecutive images above -> drop wheel factor.
+  bool use_wheel_anomaly = true;
+  double wheel_anomaly_m = 0.015;      // epsilon, m at the reference interval
+  double wheel_anomaly_ref_dt_s = 0.0666667;  // reference interval (15 Hz), s; scales epsilon
+  // Wheel-dynamic init: moving with too few features -> wheel (+ gyro) poses give bg, v, g.
+  bool use_wheel_dynamic_init = true;
+  int init_wheel_min_frames = 5;       // window frames before an attempt
+  int init_wheel_max_features = 20;    // mean features per frame below -> too few for vision
+  double init_wheel_timeout_s = 3.0;   // or: visual init still failing after this long, s
+  double init_wheel_min_dist_m = 0.05; // wheel distance over the window needed, m
   // --- front-end ---
   TrackerOptions tracker;
 };

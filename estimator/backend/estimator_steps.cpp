@@ -18,7 +18,8 @@ bool Estimator::tryInitialize() {
   if (window_.size() < 3) return false;
   bool still = false;
   if (tryStationary(&still)) return true;
-  return !still && tryVisual();  // still but not long enough yet: wait for stationary init
+  if (still) return false;  // still but not long enough yet: wait for stationary init
+  return tryVisual() || tryWheelDynamic();
 }
 
 bool Estimator::tryStationary(bool* still) {
@@ -150,7 +151,7 @@ std::string Estimator::detectFailure(const Pose& prev_newest) const {
   if (f.bg().norm() > opt_.fail_max_bg) return "large_gyro_bias";
   if ((f.T_w_i().p - prev_newest.p).norm() > opt_.fail_max_jump_m) return "position_jump";
   for (double x : f.pose) if (!std::isfinite(x)) return "not_finite";
-  const bool wheel = opt_.use_wheel && f.wheel;
+  const bool wheel = opt_.use_wheel && (f.wheel || f.wheel_dropped);
   if (f.n_features < opt_.fail_min_features && !wheel) return "few_features";
   return "";
 }
@@ -165,6 +166,8 @@ void Estimator::reset(const std::string& reason) {
   prior_.reset();
   last_landmarks_.clear();
   initialized_ = false;
+  stationary_ = false;
+  still_count_ = 0;
   init_start_ns_ = -1;
 }
 
@@ -183,6 +186,9 @@ void Estimator::mergeIntoNext(std::size_t k) {
                      b.wheel_raw.end());
   b.wheel_raw.swap(a.wheel_raw);
   b.wheel = makeWheel(b.wheel_raw, b.imu_raw, window_[k - 1].bg());
+  b.still_interval = a.still_interval && b.still_interval;
+  b.wheel_dropped = a.wheel_dropped || b.wheel_dropped;
+  if (b.wheel_dropped) b.wheel.reset();  // keeps the anomalous part out of the merged factor
 }
 
 void Estimator::slide(bool second_is_keyframe) {

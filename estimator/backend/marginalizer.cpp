@@ -81,6 +81,10 @@ std::shared_ptr<MarginalizationInfo> marginalizeOldest(
       info->addResidualBlock(own.keep(f), nullptr, {f0.pose, f1.pose}, {0});
   if (o.use_planar)
     info->addResidualBlock(own.keep(makePlanarCost(c)), nullptr, {f0.pose, f1.pose}, {0});
+  if (ceres::CostFunction* f = makeStillPoseCost(c, f1))
+    info->addResidualBlock(own.keep(f), nullptr, {f0.pose, f1.pose}, {0});
+  if (ceres::CostFunction* f = makeZeroVelocityCost(c, f0))
+    info->addResidualBlock(own.keep(f), nullptr, {f0.sb}, {0});
   LandmarkPrior lp;  // must outlive marginalize()
   if (o.marg_schur_landmarks && !o.estimate_extrinsic) {
     lp = eliminateLandmarks(c, w, fm, landmark_ids);

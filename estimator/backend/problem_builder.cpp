@@ -7,6 +7,7 @@
 #include <ceres/solver.h>
 
 #include "estimator/backend/visual_factor.hpp"
+#include "estimator/backend/zupt_factor.hpp"
 #include "estimator/factors/depth_factor.hpp"
 #include "estimator/factors/imu_factor.hpp"
 #include "estimator/factors/planar_factor.hpp"
@@ -75,6 +76,16 @@ ceres::CostFunction* makePlanarCost(const FactorContext& c) {
   return PlanarFactor::create(c.T_i_o.p, c.T_i_o.q, n);
 }
 
+ceres::CostFunction* makeZeroVelocityCost(const FactorContext& c, const Frame& f) {
+  if (!c.opt->use_zupt || !f.zero_velocity) return nullptr;
+  return ZeroVelocityFactor::create(c.opt->zupt_vel_sigma);
+}
+
+ceres::CostFunction* makeStillPoseCost(const FactorContext& c, const Frame& j) {
+  if (!c.opt->use_zupt || !j.still_interval) return nullptr;
+  return StillPoseFactor::create(c.opt->zupt_pos_sigma, c.opt->zupt_rot_sigma);
+}
+
 ceres::CostFunction* makeImuCost(const FactorContext& c, const Frame& j) {
   if (!j.imu || j.imu->sumDt() <= 0 || j.imu->sumDt() > kMaxImuIntervalS) return nullptr;
   return ImuFactor::create(j.imu, c.g_w);
@@ -99,7 +110,10 @@ void buildProblem(ceres::Problem& problem, const FactorContext& c, Window& w, Fe
     if (o.use_wheel)
       if (ceres::CostFunction* f = makeWheelCost(c, j)) problem.AddResidualBlock(f, nullptr, i.pose, j.pose);
     if (o.use_planar) problem.AddResidualBlock(makePlanarCost(c), nullptr, i.pose, j.pose);
+    if (ceres::CostFunction* f = makeStillPoseCost(c, j)) problem.AddResidualBlock(f, nullptr, i.pose, j.pose);
   }
+  for (std::size_t k = 0; k < w.size(); ++k)
+    if (ceres::CostFunction* f = makeZeroVelocityCost(c, w[k])) problem.AddResidualBlock(f, nullptr, w[k].sb);
   if (prior && prior->ready()) {
     auto* f = new MarginalizationFactor(prior);
     problem.AddResidualBlock(f, nullptr, f->blocks());

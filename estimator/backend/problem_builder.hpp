@@ -40,6 +40,10 @@ VisualTerm makeVisual(const FactorContext& c, Landmark& l, std::size_t k, Frame&
 ceres::CostFunction* makeDepthCost(const FactorContext& c, double depth_m);
 ceres::CostFunction* makeWheelCost(const FactorContext& c, const Frame& j);
 ceres::CostFunction* makePlanarCost(const FactorContext& c);
+/// ZUPT factors (null unless use_zupt and the frame is flagged): v = 0 at f; relative pose
+/// identity between j and its predecessor.
+ceres::CostFunction* makeZeroVelocityCost(const FactorContext& c, const Frame& f);
+ceres::CostFunction* makeStillPoseCost(const FactorContext& c, const Frame& j);
 /// IMU factor valid for the interval ending at frame j (null when too long / missing).
 ceres::CostFunction* makeImuCost(const FactorContext& c, const Frame& j);
 

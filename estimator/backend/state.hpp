@@ -28,6 +28,11 @@ struct Frame {
   double sb[kSpeedBiasSize] = {0, 0, 0, 0, 0, 0, 0, 0, 0};  // v_w (m/s), ba (m/s^2), bg (rad/s)
   bool keyframe = false;           // decided when the next frame arrives
   int n_features = 0;              // observations in this frame
+  // Corner-case monitors (estimator/monitors), decided when the frame enters the window:
+  bool zero_velocity = false;      // ZUPT: the robot stands still at this frame (v = 0 factor)
+  bool still_interval = false;     // still since the previous window frame (relative pose = I)
+  bool wheel_dropped = false;      // this interval's wheel factor dropped (anomaly / wheels
+                                   // spinning while IMU + vision say still); `wheel` is null
   // Measurements from the previous window frame to this one (null for the oldest frame).
   std::shared_ptr<ImuPreintegration> imu;      // shared with the IMU factors
   std::shared_ptr<WheelPreintegration> wheel;  // null without wheel data / use_wheel false

@@ -30,6 +30,10 @@ struct SceneOptions {
   double wheel_v_noise = 0.005;  // m/s
   double wheel_w_noise = 0.005;  // rad/s
   double blackout_t0 = -1, blackout_t1 = -1;  // no features in [t0, t1), s
+  double stop_t0 = -1, stop_t1 = -1;  // robot halts in [t0, t1) (decelerates over ramp_s
+                                      // before t0, accelerates over ramp_s after t1), s
+  double wheel_fault_t0 = -1, wheel_fault_t1 = -1;  // wheel reports v + wheel_fault_mps
+  double wheel_fault_mps = 0.0;       // (spinning / slipping wheels), m/s
   int n_points = 1500;
   std::uint64_t seed = 7;
 };
@@ -68,6 +72,7 @@ class Scene {
 
   /// Arc length travelled at t, m.
   double arc(double t) const {
+    if (o_.stop_t0 >= 0) return arcWithStop(t);
     if (t <= o_.still_s) return 0;
     const double u = t - o_.still_s;
     if (o_.still_s <= 0) return o_.speed_mps * u;
@@ -76,6 +81,25 @@ class Scene {
       return o_.speed_mps * o_.ramp_s * (x * x * x - 0.5 * x * x * x * x);
     }
     return o_.speed_mps * (0.5 * o_.ramp_s + (u - o_.ramp_s));
+  }
+  /// Speed factor profile 0 | up | 1 | down | 0 | up | 1 (smoothstep ramps), integrated.
+  double arcWithStop(double t) const {
+    const double r = o_.ramp_s;
+    auto up = [r](double x) { return r * (x * x * x - 0.5 * x * x * x * x); };  // int S, x in [0,1]
+    auto seg = [&](double a, double b, int kind) {  // integral over [a, min(t, b)]
+      if (t <= a) return 0.0;
+      const double e = std::min(t, b);
+      if (kind == 0) return 0.0;
+      if (kind == 2) return e - a;
+      const double x = (e - a) / r;
+      return kind == 1 ? up(x) : r * x - up(x);
+    };
+    const double s0 = std::max(o_.still_s, 0.0);
+    double d = 0;
+    if (s0 > 0) d += seg(s0, s0 + r, 1) + seg(s0 + r, o_.stop_t0 - r, 2);
+    else d += seg(0, o_.stop_t0 - r, 2);
+    d += seg(o_.stop_t0 - r, o_.stop_t0, 3) + seg(o_.stop_t1, o_.stop_t1 + r, 1) + seg(o_.stop_t1 + r, 1e9, 2);
+    return o_.speed_mps * d;
   }
   Pose T_w_b(double t) const {
     const double th = arc(t) / o_.radius_m;
@@ -103,6 +127,7 @@ class Scene {
     s.t_ns = toNs(t);
     s.v_mps = (arc(t + h) - arc(t - h)) / (2 * h) + nv(rng_);
     s.omega_radps = s.v_mps / o_.radius_m + nw(rng_);
+    if (t >= o_.wheel_fault_t0 && t < o_.wheel_fault_t1) s.v_mps += o_.wheel_fault_mps;
     return s;
   }
   FrameFeatures features(double t) {

@@ -1,0 +1,164 @@
+// Corner-case handling of the real estimator on the synthetic scene: ZUPT on a parked robot
+// (also with spinning wheels), wheel-anomaly detection on slip, wheel-dynamic initialization in
+// darkness and wheel+IMU continuation through a feature blackout.
+#include <algorithm>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+
+#include "../backend/synthetic_scene.hpp"
+
+namespace gf {
+namespace {
+
+EstimatorOptions testOptions() {
+  EstimatorOptions o;
+  o.max_solver_time_s = 10.0;  // deterministic
+  return o;
+}
+
+struct RunResult {
+  std::vector<Event> events;
+  std::vector<std::pair<TimeNs, Pose>> online, traj;
+  double ate = 0;
+  bool initialized = false;
+};
+
+RunResult runScene(const test::SceneOptions& so, const EstimatorOptions& o) {
+  test::Scene scene(so);
+  Estimator est(o, scene.calib());
+  RunResult r;
+  scene.run(est, [&](double) {
+    auto e = est.drainEvents();
+    r.events.insert(r.events.end(), e.begin(), e.end());
+  });
+  r.online = est.onlineTrajectory();
+  r.traj = est.trajectory();
+  r.ate = test::ate(scene, r.traj);
+  r.initialized = est.initialized();
+  return r;
+}
+
+std::vector<Event> ofType(const std::vector<Event>& ev, const std::string& type) {
+  std::vector<Event> out;
+  for (const auto& e : ev)
+    if (e.type == type) out.push_back(e);
+  return out;
+}
+
+Eigen::Vector3d positionAt(const std::vector<std::pair<TimeNs, Pose>>& tr, double t) {
+  auto it = std::lower_bound(tr.begin(), tr.end(), toNs(t),
+                             [](const std::pair<TimeNs, Pose>& a, TimeNs b) { return a.first < b; });
+  return it == tr.end() ? Eigen::Vector3d::Constant(1e9) : it->second.p;
+}
+
+test::SceneOptions parked() {
+  test::SceneOptions so;
+  so.duration_s = 11.0;
+  so.stop_t0 = 5.0;
+  so.stop_t1 = 9.0;
+  // The mean parallax of pure tracking noise is ~1.77 sigma: the paper's 0.5 px visual vote
+  // needs sigma <~ 0.25 px (KLT on a static rendered scene gives ~0).
+  so.pixel_noise = 0.15;
+  return so;
+}
+
+TEST(CornerCases, ZuptStartsAndEndsAroundAParkedInterval) {
+  const RunResult r = runScene(parked(), testOptions());
+  ASSERT_TRUE(r.initialized);
+  const auto starts = ofType(r.events, "stationary_start"), ends = ofType(r.events, "stationary_end");
+  ASSERT_GE(starts.size(), 1u);
+  ASSERT_GE(ends.size(), 1u);
+  const double drift = (positionAt(r.online, 8.8) - positionAt(r.online, 5.4)).norm();
+  std::printf("ZUPT: %zu start(s), first at %.3f s (G %.2f); end at %.3f s; parked drift %.5f m; ATE %.4f m\n",
+              starts.size(), toSec(starts[0].t_ns), starts[0].data["glrt"].get<double>(),
+              toSec(ends.back().t_ns), drift, r.ate);
+  EXPECT_EQ(starts.size(), 1u);  // no flicker, no false stationary while driving
+  EXPECT_GE(toSec(starts[0].t_ns), 4.9);
+  EXPECT_LT(toSec(starts[0].t_ns), 5.5);
+  EXPECT_GE(toSec(ends.back().t_ns), 9.0);
+  EXPECT_LT(toSec(ends.back().t_ns), 9.4);
+  EXPECT_LT(drift, 0.005);
+  EXPECT_LT(r.ate, 0.05);
+}
+
+TEST(CornerCases, ParkedWithSpinningWheelsDoesNotDrift) {
+  test::SceneOptions so = parked();
+  so.wheel_fault_t0 = 6.0;  // suspended: wheels report 0.3 m/s, robot still
+  so.wheel_fault_t1 = 8.5;
+  so.wheel_fault_mps = 0.3;
+  double drift[2];
+  for (int k = 0; k < 2; ++k) {
+    EstimatorOptions o = testOptions();
+    o.use_zupt = k == 0;
+    o.use_wheel_anomaly = false;  // isolate the ZUPT path
+    const RunResult r = runScene(so, o);
+    ASSERT_TRUE(r.initialized);
+    drift[k] = (positionAt(r.online, 8.4) - positionAt(r.online, 5.6)).norm();
+  }
+  std::printf("spinning wheels while parked: drift with ZUPT %.5f m, without %.5f m\n", drift[0], drift[1]);
+  EXPECT_LT(drift[0], 0.01);
+  EXPECT_GT(drift[1], 2 * drift[0]);
+}
+
+TEST(CornerCases, WheelAnomalyFlagsSlipIntervals) {
+  test::SceneOptions so;
+  so.duration_s = 8.0;
+  so.wheel_fault_t0 = 4.0;  // wheels slip: +0.3 m/s over 1 s while driving
+  so.wheel_fault_t1 = 5.0;
+  so.wheel_fault_mps = 0.3;
+  EstimatorOptions o = testOptions();
+  const RunResult on = runScene(so, o);
+  o.use_wheel_anomaly = false;
+  const RunResult off = runScene(so, o);
+  int in = 0, out = 0;
+  for (const Event& e : ofType(on.events, "wheel_anomaly")) {
+    const double t = toSec(e.t_ns);
+    (t >= 4.0 && t <= 5.1 ? in : out)++;
+    EXPECT_GT(e.data["value"].get<double>(), e.data["threshold"].get<double>());
+  }
+  std::printf("wheel anomaly: %d flagged in the 15 slip intervals, %d outside; ATE %.4f m (off: %.4f m)\n",
+              in, out, on.ate, off.ate);
+  EXPECT_GE(in, 10);
+  EXPECT_LE(out, 2);
+  EXPECT_TRUE(ofType(off.events, "wheel_anomaly").empty());
+  EXPECT_LT(on.ate, off.ate);
+}
+
+TEST(CornerCases, WheelDynamicInitInDarkness) {
+  test::SceneOptions so;
+  so.duration_s = 7.0;
+  so.blackout_t0 = 0.0;  // no features for the first 3 s while driving
+  so.blackout_t1 = 3.0;
+  const RunResult r = runScene(so, testOptions());
+  ASSERT_TRUE(r.initialized);
+  const auto init = ofType(r.events, "initialized");
+  ASSERT_FALSE(init.empty());
+  std::printf("wheel-dynamic init at %.3f s (tilt %.3f deg, |g| %.3f); ATE %.4f m over %zu poses\n",
+              toSec(init[0].t_ns), init[0].data.value("tilt_deg", -1.0),
+              init[0].data.value("gravity_norm", -1.0), r.ate, r.traj.size());
+  EXPECT_EQ(init[0].data["mode"], "wheel_dynamic");
+  EXPECT_LT(toSec(init[0].t_ns), 1.0);
+  EXPECT_TRUE(ofType(r.events, "reset").empty());
+  EXPECT_LT(r.ate, 0.1);
+}
+
+TEST(CornerCases, KeepsPosesThroughABlackoutWithWheel) {
+  test::SceneOptions so;
+  so.duration_s = 9.0;
+  so.blackout_t0 = 4.0;
+  so.blackout_t1 = 6.0;
+  const RunResult r = runScene(so, testOptions());
+  ASSERT_TRUE(r.initialized);
+  const auto n_dark = std::count_if(r.online.begin(), r.online.end(), [](const auto& p) {
+    return toSec(p.first) > 4.0 && toSec(p.first) < 6.0;
+  });
+  std::printf("blackout 4-6 s with wheel: %ld online poses inside, ATE %.4f m\n",
+              static_cast<long>(n_dark), r.ate);
+  EXPECT_TRUE(ofType(r.events, "reset").empty());
+  EXPECT_GE(n_dark, 28);
+  EXPECT_LT(r.ate, 0.1);
+}
+
+}  // namespace
+}  // namespace gf
