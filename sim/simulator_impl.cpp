@@ -20,6 +20,8 @@ Simulator::Impl::Impl(const SimConfig& c) : cfg(c) {
   if (!data) throw std::runtime_error("sim: mj_makeData failed (out of memory?)");
   build();
   faults->bind(model.get(), robot->baseBodyId());
+  people = std::make_unique<PeopleMover>(model.get());
+  if (!people->empty()) people->apply(data.get(), 0.0);  // they wait at t = 0 during settling
   settle();
 }
 
@@ -80,6 +82,7 @@ void Simulator::Impl::physicsStep() {
   mjData* d = data.get();
   const TimeNs t = step_index * dt_ns;
   faults->applyPhysics(m, d, toSec(t));
+  if (!people->empty()) people->apply(d, toSec(t));
   mj_step1(m, d);
   sampleState(t);
   const Pose T_w_b = robot->T_w_b(d);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sim/faults/camera_faults.hpp"
+#include "sim/faults/people.hpp"
 #include "sim/render/camera_model.hpp"
 #include "sim/render/renderer.hpp"
 #include "sim/robot/diff_drive.hpp"
@@ -44,6 +45,7 @@ struct Simulator::Impl {
   RideVibrationOptions vibration_opt;         // defaults (not yet in SimConfig)
   std::unique_ptr<WheelEncoderModel> wheel;
   std::unique_ptr<FaultInjector> faults;
+  std::unique_ptr<PeopleMover> people;     // walkers of the world (none in most worlds)
   std::unique_ptr<Renderer> renderer;       // only when cfg.camera.enabled
   std::unique_ptr<CameraSensorModel> camera;
   WarningMonitor warnings;
