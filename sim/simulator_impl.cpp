@@ -21,7 +21,7 @@ Simulator::Impl::Impl(const SimConfig& c) : cfg(c) {
   build();
   faults->bind(model.get(), robot->baseBodyId());
   people = std::make_unique<PeopleMover>(model.get());
-  if (!people->empty()) people->apply(data.get(), 0.0);  // they wait at t = 0 during settling
+  if (!people->empty()) people->apply(data.get(), 0.0, faults->peopleVisible(0.0));  // settling
   settle();
 }
 
@@ -82,7 +82,7 @@ void Simulator::Impl::physicsStep() {
   mjData* d = data.get();
   const TimeNs t = step_index * dt_ns;
   faults->applyPhysics(m, d, toSec(t));
-  if (!people->empty()) people->apply(d, toSec(t));
+  if (!people->empty()) people->apply(d, toSec(t), faults->peopleVisible(toSec(t)));
   mj_step1(m, d);
   sampleState(t);
   const Pose T_w_b = robot->T_w_b(d);

@@ -19,6 +19,7 @@ const std::vector<std::string>& faultParamNames(const std::string& type) {
       {"occlusion", {"fraction"}},
       {"darkness", {"gain"}},
       {"motion_blur", {"exposure_s", "subframes"}},
+      {"people", {}},
   };
   const auto it = names.find(type);
   if (it == names.end()) throw std::runtime_error("sim: fault type " + type + " not implemented yet");

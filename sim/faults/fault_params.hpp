@@ -8,6 +8,8 @@
 //   occlusion    fraction (0..1, default 1): share of image columns covered, from the left
 //   darkness     gain (unitless, default 0.03): scene radiance factor at the sensor
 //   motion_blur  exposure_s (s, default 0.03), subframes (default 8)
+//   people       (no parameters): the world's walkers (sim/faults/people.hpp) walk only inside
+//                the window(s); without a people fault they always walk
 #pragma once
 
 #include <string>

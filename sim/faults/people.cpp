@@ -31,13 +31,13 @@ std::vector<int> PeopleMover::bodyIds() const {
   return ids;
 }
 
-void PeopleMover::apply(mjData* d, double t_s) const {
+void PeopleMover::apply(mjData* d, double t_s, bool visible) const {
   for (const Walker& w : walkers_) {
     const double th = 2 * M_PI * t_s / w.period_s + w.phase_rad;
     mjtNum* p = d->mocap_pos + 3 * w.mocap;
     p[0] = w.cx + w.rx * std::cos(th);
     p[1] = w.cy + w.ry * std::sin(th);
-    p[2] = 0;
+    p[2] = visible ? 0.0 : -park_depth_m;
     // Velocity direction (d/dth of the ellipse; counter-clockwise travel).
     const double yaw = std::atan2(w.ry * std::cos(th), -w.rx * std::sin(th));
     mjtNum* q = d->mocap_quat + 4 * w.mocap;

@@ -22,8 +22,10 @@ class PeopleMover {
   /// Body ids of the walkers (segmentation images name bodies).
   std::vector<int> bodyIds() const;
 
-  /// Sets every walker's mocap pose for scenario time t_s.
-  void apply(mjData* d, double t_s) const;
+  /// Sets every walker's mocap pose for scenario time t_s; hidden walkers are parked
+  /// `park_depth_m` below the floor (out of every view).
+  void apply(mjData* d, double t_s, bool visible = true) const;
+  static constexpr double park_depth_m = 10.0;
 
  private:
   struct Walker {

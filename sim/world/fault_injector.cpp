@@ -126,6 +126,16 @@ double FaultInjector::blurExposure(double t_s, int& subframes) const {
   return e;
 }
 
+bool FaultInjector::peopleVisible(double t_s) const {
+  bool any = false;
+  for (const FaultSpec& f : faults_) {
+    if (f.type != "people") continue;
+    if (active(f, t_s)) return true;
+    any = true;
+  }
+  return !any;
+}
+
 void FaultInjector::applyImage(double t_s, cv::Mat& rgb_bgr8, cv::Mat& depth_m32f) const {
   double frac = 0;
   for (const FaultSpec& f : faults_) {

@@ -9,6 +9,7 @@
 //   carpet_pull  the carpet under the robot is dragged at `speed` (ramped over `ramp_s`).
 // Camera faults (queried by the simulator at each frame): occlusion (image + depth covered),
 // darkness (exposure gain), motion_blur (sub-frame renders averaged over the exposure).
+// People (peopleVisible): the world's walkers walk only inside people windows.
 // A fault is active in [start_s, end_s); the timeline reports exactly these windows.
 #pragma once
 
@@ -43,6 +44,8 @@ class FaultInjector {
   double exposureGain(double t_s, double nominal) const;
   /// Motion-blur exposure (s) of a frame taken at t_s, 0 when none; subframes out.
   double blurExposure(double t_s, int& subframes) const;
+  /// Whether the world's walkers are out at t_s (always, unless people faults are configured).
+  bool peopleVisible(double t_s) const;
   /// Occlusion of the noise-free render at t_s (no-op when none is active).
   void applyImage(double t_s, cv::Mat& rgb_bgr8, cv::Mat& depth_m32f) const;
 

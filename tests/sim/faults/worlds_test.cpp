@@ -14,6 +14,7 @@
 #include "sim/render/renderer.hpp"
 #include "sim/robot/diff_drive.hpp"
 #include "sim/simulator.hpp"
+#include "sim/world/fault_injector.hpp"
 #include "sim/world/scene_loader.hpp"
 #include "tests/sim/core/sim_test_util.hpp"
 
@@ -130,6 +131,39 @@ TEST(Worlds, WallHasFewCorners) {
   const int n_wall = strongCorners(wall, 1e-3), n_office = strongCorners(office, 1e-3);
   std::printf("corner pixels (min eigenvalue > 1e-3): wall %d, office %d\n", n_wall, n_office);
   EXPECT_LT(n_wall * 10, n_office);
+}
+
+}  // namespace
+}  // namespace gf::sim
+
+namespace gf::sim {
+namespace {
+
+// A people fault: the walkers are out only inside its window, parked under the floor otherwise.
+TEST(Worlds, PeopleFaultWindowShowsWalkers) {
+  SceneFixture s("hall.xml");
+  const mjModel* m = s.model.get();
+  PeopleMover people(m);
+  FaultInjector with({{"people", 2.0, 4.0, {}}}), without({});
+  EXPECT_TRUE(without.peopleVisible(1.0));
+  Renderer r(m, 160, 120);
+  const int cam = DiffDriveRobot(m).cameraId();
+  const std::vector<int> ids = people.bodyIds();
+  auto personPixels = [&](double t) {
+    people.apply(s.data.get(), t, with.peopleVisible(t));
+    mj_forward(m, s.data.get());
+    cv::Mat rgb, depth, seg;
+    r.render(m, s.data.get(), cam, rgb, depth, &seg);
+    int n = 0;
+    for (int id : ids) n += cv::countNonZero(seg == id);
+    return n;
+  };
+  const int before = personPixels(1.5), during = personPixels(3.0), after = personPixels(4.5);
+  std::printf("people fault: person pixels %d before, %d during, %d after\n", before, during,
+              after);
+  EXPECT_EQ(before, 0);
+  EXPECT_GT(during, 500);
+  EXPECT_EQ(after, 0);
 }
 
 }  // namespace
