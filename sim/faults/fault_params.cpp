@@ -20,6 +20,9 @@ const std::vector<std::string>& faultParamNames(const std::string& type) {
       {"darkness", {"gain"}},
       {"motion_blur", {"exposure_s", "subframes"}},
       {"people", {}},
+      {"gnss_blockage", {}},
+      {"gnss_few_sats", {"count"}},
+      {"gnss_nlos", {"count", "bias_m", "cn0_drop_db"}},
   };
   const auto it = names.find(type);
   if (it == names.end()) throw std::runtime_error("sim: fault type " + type + " not implemented yet");

@@ -10,6 +10,8 @@
 //   motion_blur  exposure_s (s, default 0.03), subframes (default 8)
 //   people       (no parameters): the world's walkers (sim/faults/people.hpp) walk only inside
 //                the window(s); without a people fault they always walk
+//   gnss_blockage, gnss_few_sats (count), gnss_nlos (count, bias_m, cn0_drop_db): see
+//                sim/faults/gnss_faults.hpp
 #pragma once
 
 #include <string>

@@ -7,6 +7,7 @@
 #include "sim/faults/camera_faults.hpp"
 #include "sim/faults/fault_models.hpp"
 #include "sim/faults/fault_params.hpp"
+#include "sim/faults/gnss_faults.hpp"
 
 namespace gf::sim {
 namespace {
@@ -105,7 +106,16 @@ void FaultInjector::applyCarpet(mjData* d, double t_s) {
   d->ctrl[carpet_act_] = v;
 }
 
-void FaultInjector::applySensors(std::vector<Measurement>& /*batch*/) {}
+// GNSS faults edit or drop receiver epochs; other measurements pass unchanged.
+void FaultInjector::applySensors(std::vector<Measurement>& batch) {
+  if (faults_.empty()) return;
+  batch.erase(std::remove_if(batch.begin(), batch.end(),
+                             [&](Measurement& x) {
+                               auto* e = std::get_if<GnssEpoch>(&x);
+                               return e && !applyGnssFaults(faults_, *e);
+                             }),
+              batch.end());
+}
 
 double FaultInjector::exposureGain(double t_s, double nominal) const {
   double g = nominal;

@@ -10,6 +10,7 @@
 // Camera faults (queried by the simulator at each frame): occlusion (image + depth covered),
 // darkness (exposure gain), motion_blur (sub-frame renders averaged over the exposure).
 // People (peopleVisible): the world's walkers walk only inside people windows.
+// GNSS faults (applySensors): blockage drops epochs, few_sats / nlos edit them.
 // A fault is active in [start_s, end_s); the timeline reports exactly these windows.
 #pragma once
 

@@ -109,7 +109,7 @@ TEST(PhysicsFaults, RejectsUnknownParameterAndType) {
   SimConfig c = flatConfig(1.0);
   c.faults.push_back({"wheel_slip", 0.2, 0.5, {{"mu", 0.1}}});
   EXPECT_THROW(Simulator{c}, std::runtime_error);
-  c.faults = {{"gnss_nlos", 0.2, 0.5, {}}};
+  c.faults = {{"no_such_fault", 0.2, 0.5, {}}};
   EXPECT_THROW(Simulator{c}, std::runtime_error);
   c.faults = {{"wheel_slip", 0.5, 0.5, {}}};
   EXPECT_THROW(Simulator{c}, std::runtime_error);
