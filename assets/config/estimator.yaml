@@ -31,7 +31,11 @@ min_obs_for_landmark: 2
 # sensors
 use_wheel: true
 use_depth: true
-imu_gyro_for_wheel: true
+# Replace the wheel's yaw rate by the IMU gyro z (Ground-Fusion's option). Off by default here:
+# the gyro-wheel preintegration is built once with the bias estimate of its creation time (no
+# bias Jacobian), and on office3 it measured worse than the encoder yaw rate (quick ATE 0.030 vs
+# 0.017 m, full 0.051 vs 0.031 m). The ablation variant `imu_gyro_wheel` turns it on.
+imu_gyro_for_wheel: false
 use_planar: true
 roll_n: 0.05                   # rad
 pitch_n: 0.05                  # rad
@@ -79,6 +83,11 @@ zupt_rot_sigma: 0.002          # rad, still relative pose
 use_wheel_anomaly: true
 wheel_anomaly_m: 0.015         # epsilon at 15 Hz (paper 0.015-0.02 m)
 wheel_anomaly_ref_dt_s: 0.0666667  # epsilon scales linearly for longer intervals, s
+# Moving-consistency check: mean reprojection residual of a landmark's predicted observations
+# > dynamic_reproj_px (px at focal 600) or 3-D error > dynamic_err3d_m -> dynamic, removed
+use_consistency_check: true
+dynamic_reproj_px: 10.0
+dynamic_err3d_m: 2.0
 # Wheel-dynamic init: moving with too few features (or visual init failing) -> wheel + gyro
 use_wheel_dynamic_init: true
 init_wheel_min_frames: 5

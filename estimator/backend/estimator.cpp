@@ -156,6 +156,9 @@ void Estimator::trimBuffers(TimeNs t) {
   while (wheel_buf_.size() > 2 && wheel_buf_[1].t_ns <= t) wheel_buf_.pop_front();
 }
 
+// The paper replaces only the wheel's yaw rate by the gyro z; roll/pitch stay planar.
+static Eigen::Vector3d yawOnly(const Eigen::Vector3d& w) { return Eigen::Vector3d(0, 0, w.z()); }
+
 std::shared_ptr<WheelPreintegration> Estimator::makeWheel(const std::vector<WheelSample>& wheel,
                                                           const std::vector<ImuSample>& imu,
                                                           const Eigen::Vector3d& bg) const {
@@ -163,12 +166,12 @@ std::shared_ptr<WheelPreintegration> Estimator::makeWheel(const std::vector<Whee
   const Eigen::Quaterniond q_i_o = calib_.T_i_o.q;
   std::shared_ptr<WheelPreintegration> w;
   if (wheel_opt_.use_imu_gyro)
-    w = std::make_shared<WheelPreintegration>(wheel[0], imuGyroInWheel(imu, wheel[0].t_ns, bg, q_i_o), wheel_opt_);
+    w = std::make_shared<WheelPreintegration>(wheel[0], yawOnly(imuGyroInWheel(imu, wheel[0].t_ns, bg, q_i_o)), wheel_opt_);
   else
     w = std::make_shared<WheelPreintegration>(wheel[0], wheel_opt_);
   for (std::size_t k = 1; k < wheel.size(); ++k) {
     if (wheel[k].t_ns <= w->lastTimeNs()) continue;
-    if (wheel_opt_.use_imu_gyro) w->push(wheel[k], imuGyroInWheel(imu, wheel[k].t_ns, bg, q_i_o));
+    if (wheel_opt_.use_imu_gyro) w->push(wheel[k], yawOnly(imuGyroInWheel(imu, wheel[k].t_ns, bg, q_i_o)));
     else w->push(wheel[k]);
   }
   return w->sumDt() > 0 ? w : nullptr;
@@ -258,6 +261,7 @@ void Estimator::afterFeatures(std::unique_ptr<Frame> f, const FrameFeatures& ff,
     monitorNewest();
     const Pose prev = window_[n - 2].T_w_i();
     fm_.initDepths(window_.cameraPoses(calib_.T_i_c));
+    rejectDynamic(ff);
     solve_ms = optimize();
     removeOutliers();
     const std::string why = detectFailure(prev);

@@ -5,6 +5,7 @@
 
 #include "estimator/backend/estimator.hpp"
 #include "estimator/init/wheel_dynamic_init.hpp"
+#include "estimator/monitors/consistency_check.hpp"
 #include "estimator/monitors/wheel_anomaly.hpp"
 
 namespace gf {
@@ -49,6 +50,27 @@ void Estimator::monitorNewest() {
   j.zero_velocity = j.still_interval = stationary_;
   // Wheels turning while IMU and vision say still (suspended / lifted robot): the wheel lies.
   if (stationary_ && m.has_wheel && !m.wheel_still && j.wheel) dropWheel(j);
+}
+
+void Estimator::rejectDynamic(const FrameFeatures& ff) {
+  int n_dynamic = 0, checked = 0;
+  double max_px = 0;
+  if (opt_.use_consistency_check) {
+    ConsistencyOptions co;
+    co.reproj_px = opt_.dynamic_reproj_px;
+    co.err3d_m = opt_.dynamic_err3d_m;
+    co.min_depth_m = opt_.min_depth_m;
+    co.max_depth_m = opt_.max_depth_m;
+    const ConsistencyResult r = checkConsistency(fm_, window_.cameraPoses(calib_.T_i_c), co);
+    for (int id : r.dynamic) fm_.landmarks().erase(id);
+    n_dynamic = static_cast<int>(r.dynamic.size());
+    checked = r.checked;
+    max_px = r.max_reproj_px;
+  }
+  emit(ff.t_ns, "features",
+       {{"tracked", ff.n_tracked}, {"new", ff.n_new}, {"rejected_flowback", ff.n_rejected_flowback},
+        {"rejected_ransac", ff.n_rejected_ransac}, {"rejected_dynamic", n_dynamic},
+        {"checked", checked}, {"max_reproj_px", max_px}, {"threshold_px", opt_.dynamic_reproj_px}});
 }
 
 bool Estimator::tryWheelDynamic() {

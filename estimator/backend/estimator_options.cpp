@@ -21,6 +21,7 @@ namespace {
   X(fail_max_jump_m) X(fail_min_features) X(use_zupt) X(zupt_glrt_threshold)                \
   X(zupt_wheel_disp_m) X(zupt_parallax_px) X(zupt_min_frames) X(zupt_vel_sigma) X(zupt_pos_sigma)               \
   X(zupt_rot_sigma) X(use_wheel_anomaly) X(wheel_anomaly_m) X(wheel_anomaly_ref_dt_s)        \
+  X(use_consistency_check) X(dynamic_reproj_px) X(dynamic_err3d_m)                          \
   X(use_wheel_dynamic_init) X(init_wheel_min_frames) X(init_wheel_max_features)              \
   X(init_wheel_timeout_s) X(init_wheel_min_dist_m)
 
@@ -63,6 +64,7 @@ void validate(const EstimatorOptions& o) {
   need(o.zupt_min_frames >= 1, "zupt_min_frames must be >= 1");
   need(o.zupt_vel_sigma > 0 && o.zupt_pos_sigma > 0 && o.zupt_rot_sigma > 0,
        "zupt sigmas must be > 0");
+  need(o.dynamic_reproj_px > 0 && o.dynamic_err3d_m > 0, "dynamic thresholds must be > 0");
   need(o.wheel_anomaly_m > 0 && o.wheel_anomaly_ref_dt_s > 0, "wheel anomaly options must be > 0");
   need(o.init_wheel_min_frames >= 3 && o.init_wheel_min_frames <= o.window_size + 1,
        "init_wheel_min_frames must be in [3, window_size + 1]");

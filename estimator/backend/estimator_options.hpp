@@ -77,6 +77,10 @@ struct EstimatorOptions {
   bool use_wheel_anomaly = true;
   double wheel_anomaly_m = 0.015;      // epsilon, m at the reference interval
   double wheel_anomaly_ref_dt_s = 0.0666667;  // reference interval (15 Hz), s; scales epsilon
+  // Moving-consistency check: landmarks whose predicted observations disagree -> dynamic.
+  bool use_consistency_check = true;
+  double dynamic_reproj_px = 10.0;     // mean reprojection residual, px at focal 600
+  double dynamic_err3d_m = 2.0;        // mean 3-D error of the depth back-projections, m
   // Wheel-dynamic init: moving with too few features -> wheel (+ gyro) poses give bg, v, g.
   bool use_wheel_dynamic_init = true;
   int init_wheel_min_frames = 5;       // window frames before an attempt

@@ -35,6 +35,8 @@ struct SceneOptions {
   double wheel_fault_t0 = -1, wheel_fault_t1 = -1;  // wheel reports v + wheel_fault_mps
   double wheel_fault_mps = 0.0;       // (spinning / slipping wheels), m/s
   int n_points = 1500;
+  int n_dynamic = 0;                 // extra points moving at dynamic_speed_mps (people)
+  double dynamic_speed_mps = 1.0;    // along world y, m/s
   std::uint64_t seed = 7;
 };
 
@@ -66,7 +68,18 @@ class Scene {
       const double a = ang(rng_), r = rad(rng_);
       pts_.emplace_back(r * std::cos(a), 2.0 + r * std::sin(a), z(rng_));
     }
+    for (int k = 0; k < o.n_dynamic; ++k) {  // a crowd in front of the start, walking sideways
+      std::uniform_real_distribution<double> dx(2.0, 3.5), dy(-1.5, 1.5);
+      pts_.emplace_back(dx(rng_), dy(rng_), z(rng_));
+    }
   }
+  /// Position of point k at time t (the last n_dynamic points move along world y), m.
+  Eigen::Vector3d pointAt(int k, double t) const {
+    Eigen::Vector3d P = pts_[static_cast<std::size_t>(k)];
+    if (k >= o_.n_points) P.y() += o_.dynamic_speed_mps * t;
+    return P;
+  }
+  bool isDynamic(int id) const { return id >= o_.n_points; }
   const Calibration& calib() const { return calib_; }
   const std::vector<Eigen::Vector3d>& points() const { return pts_; }
 
@@ -141,7 +154,7 @@ class Scene {
     std::normal_distribution<double> npx(0, o_.pixel_noise), nd(0, o_.depth_noise);
     std::vector<int> visible;
     for (int k = 0; k < static_cast<int>(pts_.size()); ++k) {
-      const Eigen::Vector3d P = T_c_w * pts_[static_cast<std::size_t>(k)];
+      const Eigen::Vector3d P = T_c_w * pointAt(k, t);
       if (P.z() < 0.3 || P.z() > 7.5) continue;
       const double u = 600 * P.x() / P.z() + 319.5, v = 600 * P.y() / P.z() + 239.5;
       if (u < 2 || u > 637 || v < 2 || v > 477) continue;
@@ -155,7 +168,7 @@ class Scene {
     for (int k : fresh) if (keep.size() < 150) keep.insert(k);
     std::map<int, int> age;
     for (int k : keep) {
-      const Eigen::Vector3d P = T_c_w * pts_[static_cast<std::size_t>(k)];
+      const Eigen::Vector3d P = T_c_w * pointAt(k, t);
       FeatureObs f;
       f.id = k;
       f.age = live_.count(k) ? live_[k] + 1 : 1;

@@ -160,5 +160,36 @@ TEST(CornerCases, KeepsPosesThroughABlackoutWithWheel) {
   EXPECT_LT(r.ate, 0.1);
 }
 
+int sumField(const std::vector<Event>& ev, const char* field) {
+  int n = 0;
+  for (const Event& e : ofType(ev, "features")) n += e.data[field].get<int>();
+  return n;
+}
+
+TEST(CornerCases, ConsistencyCheckRejectsMovingFeatures) {
+  test::SceneOptions so;
+  so.duration_s = 6.0;
+  so.n_dynamic = 80;  // a walking crowd in front of the start
+  so.dynamic_speed_mps = 0.5;
+  EstimatorOptions o = testOptions();
+  const RunResult on = runScene(so, o);
+  o.use_consistency_check = false;
+  const RunResult off = runScene(so, o);
+  const RunResult clean = runScene(test::SceneOptions{}, testOptions());
+  const int rej = sumField(on.events, "rejected_dynamic"), rej_clean = sumField(clean.events, "rejected_dynamic");
+  const int checked_clean = sumField(clean.events, "checked");
+  std::printf("consistency check: %d dynamic rejections with a crowd (ATE %.4f m, off %.4f m); "
+              "clean scene %d of %d checks\n", rej, on.ate, off.ate, rej_clean, checked_clean);
+  ASSERT_TRUE(on.initialized);
+  EXPECT_GT(rej, 20);
+  EXPECT_EQ(sumField(off.events, "rejected_dynamic"), 0);
+  EXPECT_LE(rej_clean, checked_clean / 1000);
+  EXPECT_LE(on.ate, off.ate);
+  const auto f = ofType(on.events, "features");
+  ASSERT_FALSE(f.empty());
+  for (const char* k : {"tracked", "rejected_flowback", "rejected_ransac", "rejected_dynamic"})
+    EXPECT_TRUE(f.back().data.contains(k)) << k;
+}
+
 }  // namespace
 }  // namespace gf

@@ -1,0 +1,33 @@
+// Moving-consistency check (Ground-Fusion): features on moving objects (walking people) do not
+// agree with the robot's own motion. Before each solve, every initialised landmark is predicted
+// into its window observations with the optimized window poses and the IMU/wheel-propagated
+// pose of the newest frame:
+//   mean reprojection residual over its observations > reproj_px (px at focal 600, i.e.
+//   reproj_px * fx / 600 pixels of this camera), or
+//   mean 3-D distance between the landmark and its RGB-D back-projections > err3d_m
+//   -> dynamic: removed before the optimization.
+#pragma once
+
+#include <vector>
+
+#include "estimator/backend/feature_manager.hpp"
+
+namespace gf {
+
+struct ConsistencyOptions {
+  double reproj_px = 10.0;  // mean reprojection residual, px at focal 600
+  double err3d_m = 2.0;     // mean 3-D error of the depth back-projections, m
+  double min_depth_m = 0.1, max_depth_m = 10.0;  // depth readings used for the 3-D test, m
+  int min_obs = 3;          // landmarks with fewer observations (anchor included) are not judged
+};
+
+struct ConsistencyResult {
+  int checked = 0;                // landmarks with >= 1 observation besides the anchor
+  std::vector<int> dynamic;       // landmark ids judged dynamic
+  double max_reproj_px = 0;       // largest mean residual seen, px at focal 600
+};
+
+ConsistencyResult checkConsistency(const FeatureManager& fm, const CameraPoses& T_w_c,
+                                   const ConsistencyOptions& o);
+
+}  // namespace gf
