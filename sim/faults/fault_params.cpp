@@ -25,7 +25,11 @@ const std::vector<std::string>& faultParamNames(const std::string& type) {
       {"gnss_nlos", {"count", "bias_m", "cn0_drop_db"}},
   };
   const auto it = names.find(type);
-  if (it == names.end()) throw std::runtime_error("sim: fault type " + type + " not implemented yet");
+  if (it == names.end()) {
+    std::string known;
+    for (const auto& kv : names) known += (known.empty() ? "" : ", ") + kv.first;
+    throw std::runtime_error("sim: unknown fault type '" + type + "', expected one of: " + known);
+  }
   return it->second;
 }
 

@@ -24,8 +24,7 @@ namespace gf::sim {
 /// The value of `name` in f.params, or `def` when absent.
 double faultParam(const FaultSpec& f, const std::string& name, double def);
 
-/// Names of the parameters a fault type accepts; throws std::runtime_error for an unknown or
-/// not yet implemented type.
+/// Names of the parameters a fault type accepts; throws std::runtime_error for an unknown type.
 const std::vector<std::string>& faultParamNames(const std::string& type);
 
 /// Throws std::runtime_error for an unknown type, an unknown parameter or a bad window.

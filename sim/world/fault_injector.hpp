@@ -26,8 +26,8 @@ namespace gf::sim {
 
 class FaultInjector {
  public:
-  /// Validates the fault list; throws std::runtime_error for unknown/unimplemented types,
-  /// unknown parameters or bad windows.
+  /// Validates the fault list; throws std::runtime_error for unknown types, unknown
+  /// parameters or bad windows.
   explicit FaultInjector(const std::vector<FaultSpec>& faults);
 
   bool empty() const { return faults_.empty(); }

@@ -168,3 +168,40 @@ TEST(CameraFaults, MotionBlurDuringFastTurn) {
 
 }  // namespace
 }  // namespace gf::sim
+
+namespace gf::sim {
+namespace {
+
+// Faults that add nothing to the model change nothing outside their windows: the stream is
+// bit-identical to a run without faults.
+TEST(CameraFaults, InactiveFaultsLeaveStreamBitIdentical) {
+  SimConfig c = officeConfig(1.0);
+  c.camera.width = 160;
+  c.camera.height = 120;
+  c.route.commands = {{0.2, 1.0, 0.4, 0.3}};
+  SimConfig f = c;
+  for (const char* type : {"wheel_slip", "occlusion", "darkness", "motion_blur", "gnss_nlos"}) {
+    f.faults.push_back({type, 5.0, 6.0, {}});
+  }
+  Simulator a(c), b(f);
+  const auto sa = test::runAll(a), sb = test::runAll(b);
+  ASSERT_EQ(sa.all.size(), sb.all.size());
+  int frames = 0;
+  for (std::size_t k = 0; k < sa.all.size(); ++k) {
+    ASSERT_EQ(timeOf(sa.all[k]), timeOf(sb.all[k]));
+    if (auto* fa = std::get_if<RgbdFrame>(&sa.all[k])) {
+      const auto& fb = std::get<RgbdFrame>(sb.all[k]);
+      EXPECT_EQ(cv::norm(fa->rgb, fb.rgb, cv::NORM_L1), 0.0);
+      EXPECT_EQ(cv::norm(fa->depth, fb.depth, cv::NORM_L1), 0.0);
+      ++frames;
+    }
+  }
+  EXPECT_GT(frames, 10);
+  ASSERT_EQ(sa.wheel.size(), sb.wheel.size());
+  for (std::size_t k = 0; k < sa.wheel.size(); ++k) EXPECT_EQ(sa.wheel[k].v_mps, sb.wheel[k].v_mps);
+  for (std::size_t k = 0; k < sa.imu.size(); ++k) EXPECT_EQ(sa.imu[k].acc, sb.imu[k].acc);
+  EXPECT_EQ(a.truth().back().T_w_b.p, b.truth().back().T_w_b.p);
+}
+
+}  // namespace
+}  // namespace gf::sim
