@@ -12,12 +12,12 @@ export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
 
 start=$(date +%s)
 bash "$here/tools/setup.sh"
-ctest --test-dir "$here/build" -L 'unit|scenario' --output-on-failure --timeout 900 -j 2 \
+ctest --test-dir "$here/build" -L '^(unit|scenario)$' --output-on-failure --timeout 900 -j 2 \
       --output-junit "$here/build/ctest-junit.xml"
 
 if [ "$asan" = 1 ]; then
   bash "$here/tools/setup.sh" --sanitize --build-type RelWithDebInfo
   # Under sanitizers only the unit tests (the scenarios are too slow there).
-  ctest --test-dir "$here/build-asan" -L unit --output-on-failure --timeout 900 -j 2
+  ctest --test-dir "$here/build-asan" -L '^unit$' --output-on-failure --timeout 900 -j 2
 fi
 echo "run_tests.sh: all tests passed in $(( $(date +%s) - start )) s"

@@ -88,6 +88,11 @@ wheel_anomaly_ref_dt_s: 0.0666667  # epsilon scales linearly for longer interval
 use_consistency_check: true
 dynamic_reproj_px: 10.0
 dynamic_err3d_m: 2.0
+# Depth validation: camera depth used only in [min_depth_m, max_depth_m] (else triangulated);
+# where it agrees with the two-view triangulated depth the inverse depth is held constant
+use_depth_validation: true
+depth_agree_sigmas: 3.0        # in camera-depth stds (depth_noise_k d^2 + depth_noise_c)
+depth_min_parallax_deg: 3.0    # triangulation angle needed, deg
 # Wheel-dynamic init: moving with too few features (or visual init failing) -> wheel + gyro
 use_wheel_dynamic_init: true
 init_wheel_min_frames: 5

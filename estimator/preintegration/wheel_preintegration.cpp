@@ -66,7 +66,8 @@ void WheelPreintegration::pushRates(double dt, double v, const Eigen::Vector3d& 
   Eigen::Matrix<double, 6, 1> q;
   q.head<3>() << opt_.v_n * opt_.v_n, opt_.v_lat_n * opt_.v_lat_n, opt_.v_lat_n * opt_.v_lat_n;
   if (opt_.use_imu_gyro) {
-    q.tail<3>().setConstant(opt_.gyr_n * opt_.gyr_n / dt);
+    // Gyro z replaces the yaw rate; roll/pitch keep the planar wheel noise.
+    q.tail<3>() << opt_.w_rp_n * opt_.w_rp_n, opt_.w_rp_n * opt_.w_rp_n, opt_.gyr_n * opt_.gyr_n / dt;
   } else {
     q.tail<3>() << opt_.w_rp_n * opt_.w_rp_n, opt_.w_rp_n * opt_.w_rp_n, opt_.w_n * opt_.w_n;
   }

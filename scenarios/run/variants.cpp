@@ -10,7 +10,7 @@ namespace {
 const std::map<std::string, std::vector<std::string>>& table() {
   static const std::map<std::string, std::vector<std::string>> t = {
       {"vio_no_wheel", {"use_wheel=false"}},              // VINS-RGBD-like: no wheel factors
-      {"raw_wheel_yaw", {"imu_gyro_for_wheel=false"}},    // wheel factor with the wheel's own yaw rate
+      {"imu_gyro_wheel", {"imu_gyro_for_wheel=true"}},    // wheel yaw rate replaced by the IMU gyro z
       {"no_depth", {"use_depth=false"}},                  // monocular-style landmarks
       {"no_planar", {"use_planar=false"}},                // without the ground-robot constraint
   };

@@ -5,8 +5,14 @@
 set -euo pipefail
 gf="$1"; scenario="$2"; work="$3"
 rm -rf "$work"; mkdir -p "$work"
+# The checks' verdict (exit 0 or 1) is the scenario test's business; here only identity counts.
+set +e
 "$gf" run "$scenario" --quick --quiet --out "$work/live" --record "$work/dataset"
+rc_live=$?
 "$gf" replay "$work/dataset" --scenario "$scenario" --quick --quiet --out "$work/replay"
+rc_replay=$?
+set -e
+[ "$rc_live" -le 1 ] && [ "$rc_replay" = "$rc_live" ] || { echo "live exit $rc_live, replay exit $rc_replay"; exit 1; }
 cmp "$work/live/trajectory.tum" "$work/replay/trajectory.tum"
 cmp "$work/live/events.jsonl" "$work/replay/events.jsonl"
 echo "replay: trajectory.tum and events.jsonl identical to the live run"

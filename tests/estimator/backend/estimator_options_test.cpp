@@ -27,7 +27,8 @@ TEST(EstimatorOptions, DefaultFileMatchesPaperValues) {
   EXPECT_DOUBLE_EQ(EstimatorOptions{}.max_solver_time_s, 0.04);
   EXPECT_GE(o.max_solver_time_s, 1.0);
   EXPECT_DOUBLE_EQ(o.huber, 1.0);
-  EXPECT_TRUE(o.use_wheel && o.use_depth && o.imu_gyro_for_wheel && o.use_planar);
+  EXPECT_TRUE(o.use_wheel && o.use_depth && o.use_planar);
+  EXPECT_FALSE(o.imu_gyro_for_wheel);  // measured worse on office3: see estimator.yaml
 }
 
 TEST(EstimatorOptions, OverridesApplyBeforeParsing) {

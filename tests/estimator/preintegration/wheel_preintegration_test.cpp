@@ -98,10 +98,11 @@ TEST(WheelPreintegration, ImuGyroModeUsesGyroNotWheelYawRate) {
   EXPECT_NEAR(yawOf(pre.deltaQ()), 1.0, 1e-9);
   const Eigen::Vector3d arc(2.0 * std::sin(1.0), 2.0 * (1.0 - std::cos(1.0)), 0.0);
   EXPECT_LT((pre.deltaP() - arc).norm(), 2e-4);
-  // Rotation noise from the gyro density: variance gyr_n^2 * T per axis.
-  const double var_expected = opt.gyr_n * opt.gyr_n * 2.0;
-  const double rot_trace = pre.covariance().block<3, 3>(3, 3).trace();
-  EXPECT_NEAR(rot_trace / (3 * var_expected), 1.0, 1e-3);
+  // Yaw noise from the gyro density (variance gyr_n^2 * T); roll/pitch keep the planar wheel
+  // noise (w_rp_n per step), as the gyro replaces only the yaw rate.
+  EXPECT_NEAR(pre.covariance()(5, 5) / (opt.gyr_n * opt.gyr_n * 2.0), 1.0, 1e-3);
+  const double dt = 2.0 / 50;
+  EXPECT_NEAR(pre.covariance()(3, 3) / (opt.w_rp_n * opt.w_rp_n * dt * 2.0), 1.0, 1e-3);
 }
 
 }  // namespace
