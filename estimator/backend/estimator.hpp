@@ -96,7 +96,7 @@ class Estimator {
   bool tryWheelDynamic();
   void monitorNewest();  // motion classifier, ZUPT flags, wheel anomaly of the newest interval
   void dropWheel(Frame& f);
-  void rejectDynamic(const FrameFeatures& ff);  // moving-consistency check + "features" event
+  void rejectDynamic(const FrameFeatures& ff);  // consistency check, depth validation, "features" event
   double optimize();  // returns solve ms; adds assembly time to build_ms_
   void removeOutliers();
   std::string detectFailure(const Pose& prev_newest) const;

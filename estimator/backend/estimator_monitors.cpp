@@ -6,6 +6,7 @@
 #include "estimator/backend/estimator.hpp"
 #include "estimator/init/wheel_dynamic_init.hpp"
 #include "estimator/monitors/consistency_check.hpp"
+#include "estimator/monitors/depth_validation.hpp"
 #include "estimator/monitors/wheel_anomaly.hpp"
 
 namespace gf {
@@ -67,10 +68,23 @@ void Estimator::rejectDynamic(const FrameFeatures& ff) {
     checked = r.checked;
     max_px = r.max_reproj_px;
   }
+  DepthValidationResult dv;
+  if (opt_.use_depth_validation && opt_.use_depth) {
+    DepthValidationOptions o;
+    o.min_depth_m = opt_.min_depth_m;
+    o.max_depth_m = opt_.max_depth_m;
+    o.agree_sigmas = opt_.depth_agree_sigmas;
+    o.depth_noise_k = opt_.depth_noise_k;
+    o.depth_noise_c = opt_.depth_noise_c;
+    o.min_parallax_deg = opt_.depth_min_parallax_deg;
+    dv = validateDepths(fm_, window_.cameraPoses(calib_.T_i_c), o);
+  }
   emit(ff.t_ns, "features",
        {{"tracked", ff.n_tracked}, {"new", ff.n_new}, {"rejected_flowback", ff.n_rejected_flowback},
         {"rejected_ransac", ff.n_rejected_ransac}, {"rejected_dynamic", n_dynamic},
-        {"checked", checked}, {"max_reproj_px", max_px}, {"threshold_px", opt_.dynamic_reproj_px}});
+        {"checked", checked}, {"max_reproj_px", max_px}, {"threshold_px", opt_.dynamic_reproj_px},
+        {"depth_validated", dv.validated}, {"depth_disagreed", dv.disagreed},
+        {"depth_out_of_range", dv.out_of_range}});
 }
 
 bool Estimator::tryWheelDynamic() {

@@ -21,7 +21,8 @@ namespace {
   X(fail_max_jump_m) X(fail_min_features) X(use_zupt) X(zupt_glrt_threshold)                \
   X(zupt_wheel_disp_m) X(zupt_parallax_px) X(zupt_min_frames) X(zupt_vel_sigma) X(zupt_pos_sigma)               \
   X(zupt_rot_sigma) X(use_wheel_anomaly) X(wheel_anomaly_m) X(wheel_anomaly_ref_dt_s)        \
-  X(use_consistency_check) X(dynamic_reproj_px) X(dynamic_err3d_m)                          \
+  X(use_consistency_check) X(dynamic_reproj_px) X(dynamic_err3d_m) X(use_depth_validation)   \
+  X(depth_agree_sigmas) X(depth_min_parallax_deg)                                            \
   X(use_wheel_dynamic_init) X(init_wheel_min_frames) X(init_wheel_max_features)              \
   X(init_wheel_timeout_s) X(init_wheel_min_dist_m)
 

@@ -81,6 +81,10 @@ struct EstimatorOptions {
   bool use_consistency_check = true;
   double dynamic_reproj_px = 10.0;     // mean reprojection residual, px at focal 600
   double dynamic_err3d_m = 2.0;        // mean 3-D error of the depth back-projections, m
+  // Depth validation: camera depth = triangulated depth (within sigmas) -> inverse depth fixed.
+  bool use_depth_validation = true;
+  double depth_agree_sigmas = 3.0;     // agreement, in camera-depth stds (k d^2 + c)
+  double depth_min_parallax_deg = 3.0; // triangulation angle needed, deg
   // Wheel-dynamic init: moving with too few features -> wheel (+ gyro) poses give bg, v, g.
   bool use_wheel_dynamic_init = true;
   int init_wheel_min_frames = 5;       // window frames before an attempt

@@ -34,6 +34,7 @@ struct Landmark {
   double inv_depth[1] = {0.0};   // 1/m in the anchor camera frame (Ceres parameter block)
   bool initialised = false;      // inv_depth holds an estimate
   bool from_depth = false;       // initialised from the anchor's RGB-D depth
+  bool depth_fixed = false;      // depth validated (camera = triangulated): constant in the solve
   FrameId anchor() const { return obs.front().frame; }
   const LandmarkObs* find(FrameId f) const;
 };

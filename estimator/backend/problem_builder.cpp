@@ -131,6 +131,8 @@ void buildProblem(ceres::Problem& problem, const FactorContext& c, Window& w, Fe
     }
     if (o.use_depth && l.obs.front().depth_m > 0)
       problem.AddResidualBlock(makeDepthCost(c, l.obs.front().depth_m), nullptr, l.inv_depth);
+    if (l.depth_fixed && problem.HasParameterBlock(l.inv_depth))
+      problem.SetParameterBlockConstant(l.inv_depth);
   }
 }
 
