@@ -134,17 +134,18 @@ TEST(Simulator, CalibrationFromModel) {
   EXPECT_NEAR(k.gravity, 9.81, 1e-9);
 }
 
-TEST(Simulator, FaultsAreRejectedUntilImplemented) {
+TEST(Simulator, UnknownFaultTypeIsRejectedAndTimelineListsInjectedFaults) {
   SimConfig c = flatConfig(1.0);
-  c.faults.push_back({"wheel_slip", 1.0, 2.0, {}});
-  try {
-    Simulator sim(c);
-    FAIL() << "expected an exception";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("wheel_slip not implemented yet"), std::string::npos);
-  }
+  c.faults.push_back({"no_such_fault", 0.2, 0.5, {}});
+  EXPECT_THROW(Simulator{c}, std::runtime_error);
   Simulator ok(flatConfig(0.1));
   EXPECT_TRUE(ok.faultTimeline().empty());
+  SimConfig d = flatConfig(1.0);
+  d.faults.push_back({"wheel_slip", 0.2, 0.6, {}});
+  Simulator with(d);
+  ASSERT_EQ(with.faultTimeline().size(), 1u);
+  EXPECT_EQ(with.faultTimeline()[0].type, "wheel_slip");
+  EXPECT_DOUBLE_EQ(with.faultTimeline()[0].end_s, 0.6);
 }
 
 }  // namespace
