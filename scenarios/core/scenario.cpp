@@ -120,7 +120,8 @@ Scenario loadScenario(const std::string& path, bool quick, const std::vector<std
   const Checks& c = s.checks;
   if (c.accuracy.ate_rmse_max < 0 && c.accuracy.drift_pct_max < 0 && c.accuracy.rpe_1m_max < 0 &&
       c.accuracy.ate_pct_max < 0 &&
-      c.init.mode.empty() && c.init.time_max_s < 0 && c.baselines.must_beat.empty())
+      c.init.mode.empty() && c.init.time_max_s < 0 && c.baselines.must_beat.empty() &&
+      c.detections.empty())
     top.fail(root, "key 'checks': expected at least one check (a scenario that cannot fail checks nothing)");
   for (const auto& name : c.baselines.must_beat)
     if (std::find(s.baselines.begin(), s.baselines.end(), name) == s.baselines.end())

@@ -30,10 +30,22 @@ struct BaselineCheck {
   double tolerance = 0.0;              // relative slack: ate <= (1 + tol) * baseline ate
 };
 
+/// Per-frame grading of an estimator event against a truth (see scenarios/run/detection.hpp).
+struct DetectionSpec {
+  std::string truth;             // a fault type, or "stationary" (ground-truth stillness)
+  std::string event;             // event type, e.g. "wheel_anomaly", "stationary"
+  double recall_min = -1;        // per-frame recall bound (< 0: not checked)
+  double precision_min = -1;     // per-frame precision bound
+  double latency_max_s = -1;     // first detection after each truth onset, s
+  double false_alarm_max = -1;   // share of flagged frames outside the truth
+  std::string key() const { return truth + "->" + event; }
+};
+
 struct Checks {
   AccuracyCheck accuracy;
   InitCheck init;
   BaselineCheck baselines;
+  std::vector<DetectionSpec> detections;
 };
 
 struct Scenario {

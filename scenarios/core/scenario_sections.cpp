@@ -154,6 +154,25 @@ void parseChecks(StrictMap m, Checks& out) {
   }
   b.getInRange("tolerance", out.baselines.tolerance, 0.0, 10.0);
   b.finish();
+  if (m.has("detections")) {
+    const YAML::Node l = m.raw("detections");
+    if (!l.IsSequence()) m.fail(l, "key 'checks.detections': expected a list");
+    for (std::size_t i = 0; i < l.size(); ++i) {
+      StrictMap d(l[i], m.file(), "checks.detections[" + std::to_string(i) + "]");
+      DetectionSpec spec;
+      d.require("truth", spec.truth);
+      d.require("event", spec.event);
+      const auto& known = knownFaultTypes();
+      if (spec.truth != "stationary" && std::find(known.begin(), known.end(), spec.truth) == known.end())
+        d.fail(l[i]["truth"], "key 'checks.detections[" + std::to_string(i) + "].truth': expected a fault type or 'stationary'");
+      d.getInRange("recall_min", spec.recall_min, 0.0, 1.0);
+      d.getInRange("precision_min", spec.precision_min, 0.0, 1.0);
+      d.getInRange("latency_max_s", spec.latency_max_s, 0.0, 1e6);
+      d.getInRange("false_alarm_max", spec.false_alarm_max, 0.0, 1.0);
+      d.finish();
+      out.detections.push_back(spec);
+    }
+  }
   m.finish();
 }
 

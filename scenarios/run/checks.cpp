@@ -47,6 +47,23 @@ std::vector<CheckResult> evaluateChecks(const Checks& checks, const nlohmann::js
   }
   if (checks.init.time_max_s >= 0)
     out.push_back(upperBound("init.time_s", field(metrics, "init_time_s"), checks.init.time_max_s, "s"));
+  for (const auto& d : checks.detections) {
+    const nlohmann::json det = metrics.contains("detections") && metrics["detections"].contains(d.key())
+                                   ? metrics["detections"][d.key()] : nlohmann::json::object();
+    const std::string base = "detect." + d.key();
+    auto lower = [&](const char* what, double bound) {
+      const auto v = field(det, what);
+      CheckResult r{base + "." + what, v, bound, v.is_number() && v.get<double>() >= bound, ""};
+      r.detail = v.is_number() ? fmt::format("{:.3f} {} {:.3f}", v.get<double>(), r.passed ? ">=" : "<", bound)
+                               : std::string("not measured");
+      out.push_back(r);
+    };
+    if (d.recall_min >= 0) lower("recall", d.recall_min);
+    if (d.precision_min >= 0) lower("precision", d.precision_min);
+    if (d.latency_max_s >= 0) out.push_back(upperBound(base + ".latency_s", field(det, "latency_s"), d.latency_max_s, "s"));
+    if (d.false_alarm_max >= 0)
+      out.push_back(upperBound(base + ".false_alarm_rate", field(det, "false_alarm_rate"), d.false_alarm_max, ""));
+  }
   for (const auto& name : checks.baselines.must_beat) {
     const auto ours = field(metrics, "ate_rmse_m");
     CheckResult r{"beats." + name, ours, nullptr, false, ""};

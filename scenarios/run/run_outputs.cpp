@@ -6,6 +6,7 @@
 #include "estimator/io/atomic_file.hpp"
 #include "scenarios/report/report.hpp"
 #include "scenarios/run/checks.hpp"
+#include "scenarios/run/detection.hpp"
 #include "scenarios/run/metrics.hpp"
 
 namespace gf {
@@ -57,6 +58,13 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
   nlohmann::json metrics = accuracyMetrics(rec.truth, rec.estimate, align, &est_eval);
   metrics.update(initMetrics(rec.events));
   metrics["events"] = rec.events.size();
+  if (!s.checks.detections.empty()) {
+    std::vector<double> frames;
+    for (const auto& t : rec.timings) frames.push_back(toSec(t.t_ns));
+    for (const auto& d : s.checks.detections)
+      metrics["detections"][d.key()] =
+          gradeDetection(d, frames, rec.events, truthWindows(d.truth, rec.faults, rec.truth)).toJson();
+  }
   nlohmann::json baselines = nlohmann::json::object();
   std::vector<std::pair<std::string, eval::EvalResult>> baseline_evals;
   for (const auto& [name, traj] : rec.baselines) {

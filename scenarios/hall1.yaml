@@ -1,0 +1,23 @@
+# Hall1 (paper): people walking in front of and across the camera.
+name: hall1
+description: >
+  A hall with 10 walking people crossing the route (x = 2..15.5 m): drive 16 m out and back.
+  The moving-consistency check must remove the features on people; the estimate must be better
+  than the same estimator with the check off.
+world: hall
+duration: 80
+seed: 7
+robot: {x: 0, y: 0, yaw_deg: 0}
+route:
+  waypoints:
+    - {x: 16.0, y: 0.0, speed: 0.5}
+    - {x: 16.0, y: 0.8, speed: 0.3}
+    - {x: 0.5, y: 0.8, speed: 0.5, stop: 2}
+estimator:
+  baselines: [wheel_odometry, no_consistency_check]
+checks:
+  accuracy: {ate_rmse_max: 0.36, align: se3}
+  baselines: {must_beat: [wheel_odometry, no_consistency_check]}
+quick:
+  duration: 25
+  sensors: {camera: {width: 320, height: 240}}

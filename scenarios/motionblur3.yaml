@@ -1,0 +1,32 @@
+# Motionblur3 (paper): aggressive turns with exposure blur.
+name: motionblur3
+description: >
+  Office. Fast zig-zag turns (±1.5 rad/s) while driving at 0.4 m/s, images rendered with a
+  30 ms exposure averaged over the true motion: blurred frames, wheel-dynamic initialization.
+world: office
+duration: 20
+seed: 10
+robot: {x: -2, y: 0, yaw_deg: 0}
+route:
+  commands:
+    - {start: 0, end: 2, v: 0.4, omega: 1.5}
+    - {start: 2, end: 4, v: 0.4, omega: -1.5}
+    - {start: 4, end: 6, v: 0.4, omega: 1.5}
+    - {start: 6, end: 8, v: 0.4, omega: -1.5}
+    - {start: 8, end: 10, v: 0.4, omega: 1.5}
+    - {start: 10, end: 12, v: 0.4, omega: -1.5}
+    - {start: 12, end: 14, v: 0.4, omega: 1.5}
+    - {start: 14, end: 16, v: 0.4, omega: -1.5}
+    - {start: 16, end: 20, v: 0.0, omega: 0.0}
+faults:
+  - {type: motion_blur, start: 0, end: 20, exposure_s: 0.03}
+estimator:
+  baselines: [wheel_odometry, eskf]
+checks:
+  accuracy: {ate_rmse_max: 0.26, align: se3}
+  init: {mode: wheel_dynamic, time_max_s: 1.5}
+  baselines: {must_beat: [eskf]}
+quick:
+  duration: 8
+  faults: [{type: motion_blur, start: 0, end: 8, exposure_s: 0.03}]
+  sensors: {camera: {width: 320, height: 240}}

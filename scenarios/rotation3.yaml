@@ -1,0 +1,23 @@
+# Rotation3 (paper): pure rotation in place (no translation to triangulate from).
+name: rotation3
+description: >
+  Office. The robot turns on the spot at 0.6 rad/s, both ways, with short pauses.
+world: office
+duration: 40
+seed: 8
+robot: {x: 0, y: 0, yaw_deg: 0}
+route:
+  commands:
+    - {start: 0, end: 2, v: 0.0, omega: 0.0}
+    - {start: 2, end: 18, v: 0.0, omega: 0.6}
+    - {start: 18, end: 20, v: 0.0, omega: 0.0}
+    - {start: 20, end: 38, v: 0.0, omega: -0.6}
+    - {start: 38, end: 40, v: 0.0, omega: 0.0}
+estimator:
+  baselines: [wheel_odometry, gyro_wheel]
+checks:
+  accuracy: {ate_rmse_max: 0.08, align: se3}
+  baselines: {must_beat: [wheel_odometry]}
+quick:
+  duration: 12
+  sensors: {camera: {width: 320, height: 240}}

@@ -1,0 +1,97 @@
+#include "scenarios/run/detection.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gf {
+namespace {
+
+bool inside(const std::vector<std::pair<double, double>>& w, double t) {
+  for (const auto& [a, b] : w)
+    if (t >= a && t < b) return true;
+  return false;
+}
+
+/// Per frame: was it flagged by the event?
+std::vector<bool> flaggedFrames(const std::string& event, const std::vector<double>& frames,
+                                const std::vector<Event>& events) {
+  std::vector<bool> flag(frames.size(), false);
+  std::vector<std::pair<double, double>> spans;
+  double open = -1;
+  for (const auto& e : events) {
+    const double t = toSec(e.t_ns);
+    if (e.type == event) {  // point event: the frame at (or right after) its time
+      const auto it = std::lower_bound(frames.begin(), frames.end(), t - 1e-6);
+      if (it != frames.end()) flag[std::size_t(it - frames.begin())] = true;
+    } else if (e.type == event + "_start") {
+      if (open < 0) open = t;
+    } else if (e.type == event + "_end" && open >= 0) {
+      spans.emplace_back(open, t);
+      open = -1;
+    }
+  }
+  if (open >= 0) spans.emplace_back(open, 1e300);
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    if (inside(spans, frames[i])) flag[i] = true;
+  return flag;
+}
+
+}  // namespace
+
+nlohmann::json DetectionResult::toJson() const {
+  return {{"truth_frames", truth_frames}, {"flagged_frames", flagged_frames}, {"hits", hits},
+          {"false_alarms", false_alarms}, {"recall", recall}, {"precision", precision},
+          {"false_alarm_rate", false_alarm_rate},
+          {"latency_s", latency_s < 0 ? nlohmann::json() : nlohmann::json(latency_s)}};
+}
+
+std::vector<std::pair<double, double>> truthWindows(const std::string& truth,
+                                                    const std::vector<sim::FaultEvent>& faults,
+                                                    const std::vector<StampedPose>& gt) {
+  std::vector<std::pair<double, double>> w;
+  if (truth != "stationary") {
+    for (const auto& f : faults)
+      if (f.type == truth) w.emplace_back(f.start_s, f.end_s);
+    return w;
+  }
+  double open = -1;
+  for (std::size_t i = 1; i < gt.size(); ++i) {
+    const double dt = gt[i].t - gt[i - 1].t;
+    if (dt <= 0) continue;
+    const double v = (gt[i].T.p - gt[i - 1].T.p).norm() / dt;
+    const double w_rate = Eigen::AngleAxisd(gt[i - 1].T.q.conjugate() * gt[i].T.q).angle() / dt;
+    const bool still = v < 0.01 && w_rate < 0.5 * M_PI / 180.0;
+    if (still && open < 0) open = gt[i - 1].t;
+    if (!still && open >= 0) { w.emplace_back(open, gt[i].t); open = -1; }
+  }
+  if (open >= 0) w.emplace_back(open, gt.back().t + 1e-9);
+  return w;
+}
+
+DetectionResult gradeDetection(const DetectionSpec& spec, const std::vector<double>& frames,
+                               const std::vector<Event>& events,
+                               const std::vector<std::pair<double, double>>& truth) {
+  DetectionResult r;
+  const auto flag = flaggedFrames(spec.event, frames, events);
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const bool is_truth = inside(truth, frames[i]);
+    r.truth_frames += is_truth;
+    r.other_frames += !is_truth;
+    r.flagged_frames += flag[i];
+    r.hits += is_truth && flag[i];
+    r.false_alarms += !is_truth && flag[i];
+  }
+  r.recall = r.truth_frames ? double(r.hits) / r.truth_frames : 0.0;
+  r.precision = r.flagged_frames ? double(r.hits) / r.flagged_frames : 0.0;
+  r.false_alarm_rate = r.other_frames ? double(r.false_alarms) / r.other_frames : 0.0;
+  for (const auto& [a, b] : truth) {  // worst first-detection latency over the windows
+    double first = -1;
+    for (std::size_t i = 0; i < frames.size() && first < 0; ++i)
+      if (frames[i] >= a && frames[i] < b && flag[i]) first = frames[i] - a;
+    if (first < 0) { r.latency_s = -1; break; }
+    r.latency_s = std::max(r.latency_s, first);
+  }
+  return r;
+}
+
+}  // namespace gf

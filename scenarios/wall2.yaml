@@ -1,0 +1,23 @@
+# Wall2 (paper): textureless corridor walls, few corners.
+name: wall2
+description: >
+  A 30 m plain corridor: drive 20 m out and back at 0.5 m/s. Almost no texture: initialization
+  from the wheels; wheel + IMU carry the estimate where vision has nothing.
+world: wall
+duration: 90
+seed: 6
+robot: {x: 0, y: 0, yaw_deg: 0}
+route:
+  waypoints:
+    - {x: 20.0, y: 0.0, speed: 0.5}
+    - {x: 20.0, y: 0.6, speed: 0.3}
+    - {x: 0.5, y: 0.6, speed: 0.5, stop: 2}
+estimator:
+  baselines: [wheel_odometry, eskf]
+checks:
+  accuracy: {ate_rmse_max: 0.12, align: se3}
+  init: {mode: wheel_dynamic, time_max_s: 1.5}
+  baselines: {must_beat: [wheel_odometry]}
+quick:
+  duration: 20
+  sensors: {camera: {width: 320, height: 240}}
