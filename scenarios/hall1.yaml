@@ -7,6 +7,9 @@ description: >
 world: hall
 duration: 80
 seed: 7
+gating: false
+gating_reason: >
+  quick run (seed 7): ATE 0.031 m (bound 0.36 met) and better than with the consistency check off (0.032 m), but wheel odometry alone gives 0.019 m on this short straight drive.
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   waypoints:

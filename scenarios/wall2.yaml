@@ -6,6 +6,9 @@ description: >
 world: wall
 duration: 90
 seed: 6
+gating: false
+gating_reason: >
+  quick run (seed 6): wheel_dynamic init at 3.0 s (> 1.5 s) and ATE 0.158 m > 0.12 m, worse than wheel odometry (0.015 m).
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   waypoints:

@@ -137,7 +137,11 @@ void Simulator::Impl::sampleImu(TimeNs t) {
   prev_T_w_i = T_w_i;
   prev_v_i = v_i;
   prev_omega_w = omega_w;
-  prev_wheel_speed = robot->wheelGroundSpeed(d);
+  // Ride vibration comes from rolling over the floor: it needs both turning wheels and motion
+  // over the ground (a suspended robot's spinning wheels, or a carpet dragging a still robot,
+  // give none).
+  const Eigen::Vector3d v_w = robot->v_w(m, d);
+  prev_wheel_speed = std::min(robot->wheelGroundSpeed(d), std::hypot(v_w.x(), v_w.y()));
 }
 
 // Renders at the first physics step at or after each nominal frame time; stamped with the

@@ -89,7 +89,8 @@ class Estimator {
                      TimeNs t_start_wall);
   // estimator_steps.cpp
   bool tryInitialize();
-  bool tryStationary(bool* still);  // *still: the robot stands still (maybe not long enough)
+  // *still: the robot stands still (maybe not long enough); *camera_still: no visual parallax.
+  bool tryStationary(bool* still, bool* camera_still);
   bool tryVisual();
   void alignWorld();
   // estimator_monitors.cpp

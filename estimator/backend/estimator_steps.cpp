@@ -16,13 +16,16 @@ Pose Estimator::bodyPose(const Frame& f) const { return f.T_w_i() * calib_.T_b_i
 
 bool Estimator::tryInitialize() {
   if (window_.size() < 3) return false;
-  bool still = false;
-  if (tryStationary(&still)) return true;
+  bool still = false, camera_still = false;
+  if (tryStationary(&still, &camera_still)) return true;
   if (still) return false;  // still but not long enough yet: wait for stationary init
+  // A camera that sees no parallax cannot observe velocity or gravity: no visual init from it
+  // (the stationary vote may only lag, e.g. behind an IMU transient in the window).
+  if (camera_still) return tryWheelDynamic();
   return tryVisual() || tryWheelDynamic();
 }
 
-bool Estimator::tryStationary(bool* still) {
+bool Estimator::tryStationary(bool* still, bool* camera_still) {
   std::vector<ImuSample> imu;
   std::vector<WheelSample> wheel;
   for (std::size_t k = 1; k < window_.size(); ++k) {
@@ -40,9 +43,10 @@ bool Estimator::tryStationary(bool* still) {
     ++avail;
     votes += s.wheel_speed < opt_.init_still_wheel_mps;
   }
+  *camera_still = common >= 10 && par < opt_.init_still_parallax_px;
   if (common >= 10) {
     ++avail;
-    votes += par < opt_.init_still_parallax_px;
+    votes += *camera_still;
   }
   *still = votes >= std::min(2, avail);
   if (!*still || s.duration_s < opt_.init_still_time_s) return false;

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <iostream>
 #include <map>
 #include <stdexcept>
 
@@ -11,8 +12,11 @@ namespace gf::cli {
 namespace {
 
 pid_t launch(const ChildRun& r) {
+  std::cout.flush();
   std::vector<std::string> argv{"/proc/self/exe"};
   argv.insert(argv.end(), r.args.begin(), r.args.end());
+  std::fflush(stdout);  // the child must not inherit (and repeat) unflushed output
+  std::fflush(stderr);
   const pid_t pid = fork();
   if (pid == 0) {
     if (std::freopen(r.log.c_str(), "w", stdout)) dup2(fileno(stdout), fileno(stderr));
