@@ -4,22 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "estimator/types/pose.hpp"
+#include "estimator/preintegration/so3_jacobian.hpp"
 
 namespace gf {
 namespace {
-
 using Mat3 = Eigen::Matrix3d;
-
-/// Right Jacobian of SO(3) at phi.
-Mat3 rightJacobian(const Eigen::Vector3d& phi) {
-  const double th = phi.norm();
-  const Mat3 K = skew(phi);
-  if (th < 1e-8) return Mat3::Identity() - 0.5 * K;
-  const double th2 = th * th;
-  return Mat3::Identity() - (1.0 - std::cos(th)) / th2 * K + (th - std::sin(th)) / (th2 * th) * K * K;
-}
-
 }  // namespace
 
 ImuPreintegration::ImuPreintegration(const Eigen::Vector3d& acc0, const Eigen::Vector3d& gyr0,
@@ -66,7 +55,7 @@ void ImuPreintegration::integrateStep(double dt, const Eigen::Vector3d& acc1, co
   const Eigen::Vector3d a = 0.5 * (R0 * a0 + R1 * a1);
 
   const Mat3 dRt = dq.toRotationMatrix().transpose();
-  const Mat3 Jr = rightJacobian(phi);
+  const Mat3 Jr = rightJacobianSO3(phi);
   const Mat3 A_th = -0.5 * (R0 * skew(a0) + R1 * skew(a1) * dRt);  // d a / d dtheta0
   const Mat3 A_b = -0.5 * (R0 + R1);                                // d a / d dba (and n_a)
   const Mat3 A_g = 0.5 * R1 * skew(a1) * Jr * dt;                   // d a / d dbg

@@ -4,21 +4,11 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "estimator/types/pose.hpp"
+#include "estimator/preintegration/so3_jacobian.hpp"
 
 namespace gf {
 namespace {
-
 using Mat3 = Eigen::Matrix3d;
-
-Mat3 rightJacobianSO3(const Eigen::Vector3d& phi) {
-  const double th = phi.norm();
-  const Mat3 K = skew(phi);
-  if (th < 1e-8) return Mat3::Identity() - 0.5 * K;
-  const double th2 = th * th;
-  return Mat3::Identity() - (1.0 - std::cos(th)) / th2 * K + (th - std::sin(th)) / (th2 * th) * K * K;
-}
-
 }  // namespace
 
 WheelPreintegration::WheelPreintegration(const WheelSample& s0, const WheelPreintegrationOptions& opt)
