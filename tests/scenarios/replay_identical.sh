@@ -14,8 +14,10 @@ rc_replay=$?
 set -e
 [ "$rc_live" -le 1 ] && [ "$rc_replay" = "$rc_live" ] || { echo "live exit $rc_live, replay exit $rc_replay"; exit 1; }
 cmp "$work/live/trajectory.tum" "$work/replay/trajectory.tum"
-cmp "$work/live/events.jsonl" "$work/replay/events.jsonl"
-echo "replay: trajectory.tum and events.jsonl identical to the live run"
+# Events are identical except the wall-clock fields (solver "ms"), which measure this machine.
+strip_clock() { sed -E 's/"ms":[-0-9.e+]+,?//g' "$1"; }
+cmp <(strip_clock "$work/live/events.jsonl") <(strip_clock "$work/replay/events.jsonl")
+echo "replay: trajectory.tum and events.jsonl (less wall-clock fields) identical to the live run"
 
 # An impossible bound must fail with exit 1 and name the check.
 set +e
