@@ -16,7 +16,7 @@ ctest --test-dir "$here/build" -L '^(unit|scenario)$' --output-on-failure --time
       --output-junit "$here/build/ctest-junit.xml"
 
 if [ "$asan" = 1 ]; then
-  bash "$here/tools/setup.sh" --sanitize --build-type RelWithDebInfo
+  bash "$here/tools/setup.sh" --sanitize
   # Under sanitizers only the unit tests (the scenarios are too slow there).
   ctest --test-dir "$here/build-asan" -L '^unit$' --output-on-failure --timeout 900 -j 2
 fi
