@@ -76,6 +76,7 @@ TEST(ImuFactor, AutodiffMatchesNumericAtRandomPoint) {
     }
   }
   test::expectAutodiffMatchesNumeric<ImuFactor, 15, 7, 9, 7, 9>(ImuFactor(c.pre, c.tr.g_w), c.params(), 1e-6);
+  EXPECT_FALSE(::testing::Test::HasFailure()) << "autodiff and numeric Jacobians differ (see above)";
 }
 
 }  // namespace

@@ -67,6 +67,7 @@ TEST(PoseManifold, InvariantsHoldAtRandomPoints) {
     Vec delta(6);
     delta << test::randomVec(&rng, 1.0), test::randomVec(&rng, 0.7);  // rotation part: |d| < pi/2
     checkInvariants(*m, x, delta, y);
+    ASSERT_FALSE(::testing::Test::HasFailure()) << "manifold invariant broken at trial " << trial;
   }
 }
 

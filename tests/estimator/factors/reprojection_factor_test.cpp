@@ -55,6 +55,7 @@ TEST(ReprojectionFactor, AutodiffMatchesNumericAtRandomPoint) {
   c.bj.x[0] += 0.05;
   test::expectAutodiffMatchesNumeric<ReprojectionFactor, 2, 7, 7, 7, 1>(ReprojectionFactor(c.pts_i, c.pts_j, 460.0),
                                                                         c.params(), 1e-6);
+  EXPECT_FALSE(::testing::Test::HasFailure()) << "autodiff and numeric Jacobians differ (see above)";
 }
 
 }  // namespace

@@ -64,6 +64,7 @@ TEST(WheelFactor, AutodiffMatchesNumericAtRandomPoint) {
   const test::PoseBlock b(test::randomVec(&rng, 3.0), test::randomRotation(&rng));
   std::vector<double*> params{const_cast<double*>(a.x), const_cast<double*>(b.x)};
   test::expectAutodiffMatchesNumeric<WheelFactor, 6, 7, 7>(WheelFactor(c.pre, c.T_i_o.p, c.T_i_o.q), params, 1e-6);
+  EXPECT_FALSE(::testing::Test::HasFailure()) << "autodiff and numeric Jacobians differ (see above)";
 }
 
 TEST(PlanarFactor, ZeroOnPlanarMotionAndScaledByNoise) {
@@ -96,6 +97,7 @@ TEST(PlanarFactor, AutodiffMatchesNumericAtRandomPoint) {
   const test::PoseBlock b(test::randomVec(&rng, 3.0), test::randomRotation(&rng));
   std::vector<double*> params{const_cast<double*>(a.x), const_cast<double*>(b.x)};
   test::expectAutodiffMatchesNumeric<PlanarFactor, 3, 7, 7>(PlanarFactor(c.T_i_o.p, c.T_i_o.q, PlanarNoise{}), params);
+  EXPECT_FALSE(::testing::Test::HasFailure()) << "autodiff and numeric Jacobians differ (see above)";
 }
 
 }  // namespace
