@@ -91,12 +91,14 @@ TEST(CameraModel, RadTanRoundTripAndOpenCv) {
   const CameraModel cam4(four);
   expectPixelRoundTrip(cam4);
   expectAgreesWithOpenCv(cam4, false);
+  EXPECT_FALSE(::testing::Test::HasFailure());
 }
 
 TEST(CameraModel, EquidistantRoundTripAndOpenCv) {
   const CameraModel cam(equidistant());
   expectPixelRoundTrip(cam);
   expectAgreesWithOpenCv(cam, true);
+  EXPECT_FALSE(::testing::Test::HasFailure());
 }
 
 TEST(CameraModel, UnprojectMatchesUndistortPoints) {

@@ -97,8 +97,14 @@ void compareStation(const std::string& obs_name) {
   EXPECT_GT(n_res, 60 * 15);
 }
 
-TEST(SppRtklib, RoverSeptMatchesRnx2rtkp) { compareStation("SEPT078M1.21O"); }
-TEST(SppRtklib, Base3034MatchesRnx2rtkp) { compareStation("3034078M1.21O"); }
+TEST(SppRtklib, RoverSeptMatchesRnx2rtkp) {
+  compareStation("SEPT078M1.21O");
+  EXPECT_FALSE(::testing::Test::HasFailure());
+}
+TEST(SppRtklib, Base3034MatchesRnx2rtkp) {
+  compareStation("3034078M1.21O");
+  EXPECT_FALSE(::testing::Test::HasFailure());
+}
 
 }  // namespace
 }  // namespace gf::gnss

@@ -85,33 +85,39 @@ TEST(Tum, TimestampsKeepNineDecimals) {
 TEST(Tum, WrongColumnCount) {
   expectError("cols7.tum", std::string(kGood) + "2.0 0 0 0 0 0 1\n", 2, "expected 8 numbers");
   expectError("cols9.tum", std::string("#c\n") + kGood + "2.0 0 0 0 0 0 0 1 5\n", 3, "got 9");
+  EXPECT_FALSE(::testing::Test::HasFailure());
 }
 
 TEST(Tum, NotANumber) {
   expectError("word.tum", "1.0 0 zero 0 0 0 0 1\n", 1, "column 'ty': expected a number");
   expectError("suffix.tum", "1.0 0 0 0 0 0 0 1x\n", 1, "column 'qw'");
   expectError("comma.tum", "1.0,0,0,0,0,0,0,1\n", 1, "expected 8 numbers");
+  EXPECT_FALSE(::testing::Test::HasFailure());
 }
 
 TEST(Tum, NanAndInf) {
   expectError("nan.tum", std::string(kGood) + "2.0 nan 0 0 0 0 0 1\n", 2, "finite");
   expectError("inf.tum", "inf 0 0 0 0 0 0 1\n", 1, "column 't': expected a finite");
+  EXPECT_FALSE(::testing::Test::HasFailure());
 }
 
 TEST(Tum, NonUnitQuaternion) {
   expectError("quat.tum", std::string(kGood) + "2.0 0 0 0 0 0 0 1.01\n", 2, "unit quaternion");
   expectError("quat0.tum", "2.0 0 0 0 0 0 0 0\n", 1, "unit quaternion");
+  EXPECT_FALSE(::testing::Test::HasFailure());
 }
 
 TEST(Tum, UnsortedAndDuplicateTimestamps) {
   expectError("unsorted.tum", std::string(kGood) + "0.5 0 0 0 0 0 0 1\n", 2, "not sorted");
   expectError("dup.tum", std::string(kGood) + "\n1.0 0 0 0 0 0 0 1\n", 3,
               "duplicate timestamp 1 (same as line 1)");
+  EXPECT_FALSE(::testing::Test::HasFailure());
 }
 
 TEST(Tum, EmptyFile) {
   expectError("empty.tum", "", 1, "no poses");
   expectError("comments.tum", "# a\n# b\n\n", 3, "no poses");
+  EXPECT_FALSE(::testing::Test::HasFailure());
 }
 
 TEST(Tum, MissingFileNamesThePath) {
