@@ -23,17 +23,64 @@ YAML::Node loadYamlFile(const std::string& path) {
   }
 }
 
+namespace {
+
+/// One path segment: "name" or "name[i]" (index into a sequence).
+struct PathKey {
+  std::string name;
+  long index = -1;  // -1: no index
+};
+
+PathKey parsePathKey(const std::string& k, const std::string& assignment) {
+  PathKey pk;
+  const auto lb = k.find('[');
+  if (lb == std::string::npos) {
+    pk.name = k;
+    return pk;
+  }
+  const std::string idx = k.substr(lb + 1, k.size() - lb - 2);
+  const bool digits = !idx.empty() && idx.size() < 6 &&
+                      idx.find_first_not_of("0123456789") == std::string::npos;
+  if (lb == 0 || k.back() != ']' || !digits)
+    throw InputError("--set '" + assignment + "': key '" + k + "': expected name or name[index]");
+  pk.name = k.substr(0, lb);
+  pk.index = std::stol(idx);
+  return pk;
+}
+
+/// The child node for one segment; creates a missing map child (never a missing list element).
+YAML::Node childFor(YAML::Node& cur, const PathKey& k, bool last, const std::string& assignment) {
+  if (k.index < 0) {
+    if (!last && cur[k.name] && !cur[k.name].IsMap())
+      throw InputError("--set '" + assignment + "': '" + k.name + "' is not a map");
+    if (!last && !cur[k.name]) cur[k.name] = YAML::Node(YAML::NodeType::Map);
+    return cur[k.name];
+  }
+  YAML::Node seq = cur[k.name];
+  if (!seq || !seq.IsSequence())
+    throw InputError("--set '" + assignment + "': '" + k.name + "' is not a list");
+  if (k.index >= static_cast<long>(seq.size()))
+    throw InputError("--set '" + assignment + "': '" + k.name + "' has " + std::to_string(seq.size()) +
+                     " entries, no index " + std::to_string(k.index));
+  YAML::Node elem = seq[static_cast<std::size_t>(k.index)];
+  if (!last && !elem.IsMap())
+    throw InputError("--set '" + assignment + "': '" + k.name + "[" + std::to_string(k.index) + "]' is not a map");
+  return elem;
+}
+
+}  // namespace
+
 void applyOverride(YAML::Node& root, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw InputError("--set '" + assignment + "': expected key.path=value");
   const std::string path = assignment.substr(0, eq);
   const std::string value = assignment.substr(eq + 1);
-  std::vector<std::string> keys;
+  std::vector<PathKey> keys;
   std::stringstream ss(path);
   for (std::string k; std::getline(ss, k, '.');) {
     if (k.empty()) throw InputError("--set '" + assignment + "': empty key in path");
-    keys.push_back(k);
+    keys.push_back(parsePathKey(k, assignment));
   }
   YAML::Node parsed;
   try {
@@ -45,13 +92,16 @@ void applyOverride(YAML::Node& root, const std::string& assignment) {
   YAML::Node cur;
   cur.reset(root);
   for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
-    if (cur[keys[i]] && !cur[keys[i]].IsMap())
-      throw InputError("--set '" + assignment + "': '" + keys[i] + "' is not a map");
-    if (!cur[keys[i]]) cur[keys[i]] = YAML::Node(YAML::NodeType::Map);
-    YAML::Node next = cur[keys[i]];
+    YAML::Node next = childFor(cur, keys[i], false, assignment);
     cur.reset(next);
   }
-  cur[keys.back()] = parsed;
+  const PathKey& last = keys.back();
+  if (last.index < 0) {
+    cur[last.name] = parsed;
+  } else {
+    YAML::Node elem = childFor(cur, last, true, assignment);
+    elem = parsed;
+  }
 }
 
 StrictMap::StrictMap(const YAML::Node& node, std::string file, std::string path)
