@@ -305,6 +305,16 @@ Estimator::StateCounts Estimator::counts() const {
   return c;
 }
 
+std::vector<Estimator::WindowFrame> Estimator::windowFrames() const {
+  std::vector<WindowFrame> out;
+  if (!initialized_) return out;
+  const Pose T_i_c(Eigen::Quaterniond(T_i_c_[6], T_i_c_[3], T_i_c_[4], T_i_c_[5]),
+                   Eigen::Vector3d(T_i_c_[0], T_i_c_[1], T_i_c_[2]));
+  for (std::size_t k = 0; k < window_.size(); ++k)
+    out.push_back({window_[k].t_ns, window_[k].T_w_i() * T_i_c, window_[k].keyframe && k + 1 < window_.size()});
+  return out;
+}
+
 const Frame& Estimator::newest() const {
   if (window_.empty()) throw std::logic_error("Estimator::newest: empty window");
   return window_.back();

@@ -66,6 +66,14 @@ class Estimator {
   const std::vector<FrameTiming>& timings() const { return timings_; }
 
   StateCounts counts() const;
+  /// One window frame, for consumers that follow the optimized poses (the dense map).
+  struct WindowFrame {
+    TimeNs t_ns = 0;
+    Pose T_w_c;             // camera (optical frame) pose in the world, current estimate
+    bool keyframe = false;  // a decided keyframe (the newest frame is never decided yet)
+  };
+  /// The window's frames, oldest first; empty before initialization.
+  std::vector<WindowFrame> windowFrames() const;
   /// Newest window frame (throws when empty): IMU pose, velocity, biases.
   const Frame& newest() const;
 
