@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/gnss/gnss_sim_config.hpp"
+
 namespace gf::sim {
 
 struct StartPose {
@@ -86,6 +88,7 @@ struct SimConfig {
   CameraConfig camera;
   ImuConfig imu;
   WheelConfig wheel;
+  GnssSimConfig gnss;  // simulated GNSS receiver (off unless the scenario enables it)
   std::vector<FaultSpec> faults;
 };
 

@@ -14,7 +14,7 @@ namespace gf::sim {
 
 Simulator::Impl::Impl(const SimConfig& c) : cfg(c) {
   if (!(cfg.duration_s > 0)) throw std::runtime_error("sim: duration_s must be > 0");
-  faults = std::make_unique<FaultInjector>(cfg.faults);
+  faults = std::make_unique<FaultInjector>(cfg.faults, cfg.seed);
   model = loadScene(cfg.world_path, cfg.robot_path, faultModelXml(cfg));
   data.reset(mj_makeData(model.get()));
   if (!data) throw std::runtime_error("sim: mj_makeData failed (out of memory?)");
@@ -45,6 +45,8 @@ void Simulator::Impl::build() {
                                                  streamSeed(cfg.seed, RngStream::kCamera));
     k = Renderer::intrinsics(m, robot->cameraId(), cfg.camera.width, cfg.camera.height);
   }
+  if (cfg.gnss.enabled)
+    gnss = std::make_unique<GnssSensor>(m, cfg.gnss, robot->baseBodyId(), cfg.duration_s, cfg.seed);
   truth.reserve(static_cast<std::size_t>(end_ns / std::max<TimeNs>(dt_ns, 1)) + 2);
   mj_resetData(m, data.get());
   robot->place(m, data.get(), cfg.start.x, cfg.start.y, cfg.start.yaw_deg * M_PI / 180.0);
@@ -82,7 +84,8 @@ void Simulator::Impl::physicsStep() {
   mjData* d = data.get();
   const TimeNs t = step_index * dt_ns;
   faults->applyPhysics(m, d, toSec(t));
-  if (!people->empty()) people->apply(d, toSec(t), faults->peopleVisible(toSec(t)));
+  if (!people->empty())
+    people->apply(d, faults->peopleTime(toSec(t)), faults->peopleVisible(toSec(t)));
   mj_step1(m, d);
   sampleState(t);
   const Pose T_w_b = robot->T_w_b(d);
@@ -113,6 +116,8 @@ void Simulator::Impl::sampleState(TimeNs t) {
     for (const WheelSample& w : wheel_buf) pending.emplace_back(w);
   }
   if (camera) renderIfDue(t);
+  GnssEpoch epoch;
+  if (gnss && t <= end_ns && gnss->sample(m, d, t, epoch)) pending.emplace_back(std::move(epoch));
 }
 
 // True IMU sample at t - dt from the velocity change over the last step.

@@ -15,6 +15,7 @@
 
 #include "sim/faults/camera_faults.hpp"
 #include "sim/faults/people.hpp"
+#include "sim/gnss/gnss_sensor.hpp"
 #include "sim/render/camera_model.hpp"
 #include "sim/render/renderer.hpp"
 #include "sim/robot/diff_drive.hpp"
@@ -48,6 +49,7 @@ struct Simulator::Impl {
   std::unique_ptr<PeopleMover> people;     // walkers of the world (none in most worlds)
   std::unique_ptr<Renderer> renderer;       // only when cfg.camera.enabled
   std::unique_ptr<CameraSensorModel> camera;
+  std::unique_ptr<GnssSensor> gnss;         // only when cfg.gnss.enabled
   WarningMonitor warnings;
   Calibration calib;
   std::vector<TruthSample> truth;
