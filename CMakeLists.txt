@@ -48,6 +48,7 @@ set(GF_INSTALL_DATA_DIR ${CMAKE_INSTALL_PREFIX}/share/groundfusion)
 add_subdirectory(estimator)
 add_subdirectory(sim)
 add_subdirectory(scenarios)
+add_subdirectory(interop)  # optional interop (GF_BUILD_ROS), above the core
 add_subdirectory(tools)
 
 if(GF_BUILD_BENCH)

@@ -1,5 +1,12 @@
 file(GLOB GF_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+# ROS bag subcommands (cmd_*rosbag*.cpp) only with the optional gf_ros library (GF_BUILD_ROS).
+if(NOT TARGET gf_ros)
+  list(FILTER GF_CLI_SOURCES EXCLUDE REGEX "cli/cmd_[a-z_]*rosbag[a-z_]*\\.cpp$")
+endif()
 add_executable(groundfusion ${GF_CLI_SOURCES})
 target_include_directories(groundfusion PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(groundfusion PRIVATE gf_scenarios CLI11::CLI11)
+if(TARGET gf_ros)
+  target_link_libraries(groundfusion PRIVATE gf_ros)
+endif()
 install(TARGETS groundfusion RUNTIME DESTINATION bin)

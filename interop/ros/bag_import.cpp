@@ -1,0 +1,133 @@
+#include "interop/ros/bag_import.hpp"
+
+#include <algorithm>
+#include <optional>
+
+#include <geometry_msgs/PoseStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <sensor_msgs/Imu.h>
+
+#include "interop/ros/bag_detail.hpp"
+#include "interop/ros/bag_frames.hpp"
+#include "interop/ros/ros_convert.hpp"
+
+namespace gf::ros_interop {
+
+struct BagReader::Impl {
+  std::string name;
+  Calibration calib;
+  ImportOptions opts;
+  rosbag::Bag bag;
+  std::vector<ImuSample> imu;
+  std::vector<WheelSample> wheel;
+  std::vector<StampedPose> truth;
+  std::unique_ptr<detail::FrameStream> frames;
+  std::optional<RgbdFrame> next_frame;  // decoded, not yet delivered
+  std::size_t i_imu = 0, i_wheel = 0, delivered_frames = 0;
+  TimeNs origin = 0;
+
+  void open(const std::string& path);
+  void readSmallTopics();
+  void rebase();
+  void pullFrame();
+};
+
+void BagReader::Impl::open(const std::string& path) {
+  try {
+    bag.open(path, rosbag::bagmode::Read);
+  } catch (const std::exception& e) {
+    throw InputError(path + ": cannot open the bag (missing, truncated or not a ROS 1 bag?): " + e.what());
+  }
+}
+
+void BagReader::Impl::readSmallTopics() {
+  const BagTopics& t = opts.topics;
+  detail::requireTopic(bag, name, t.imu, {"sensor_msgs/Imu"});
+  detail::requireTopic(bag, name, t.odom, {"nav_msgs/Odometry"});
+  detail::forEachMessage<sensor_msgs::Imu>(bag, name, t.imu, [&](const sensor_msgs::Imu& m) {
+    imu.push_back(fromImuMsg(m));
+  });
+  detail::forEachMessage<nav_msgs::Odometry>(bag, name, t.odom, [&](const nav_msgs::Odometry& m) {
+    wheel.push_back(fromOdomMsg(m));
+  });
+  if (!opts.require_ground_truth && detail::topicType(bag, name, t.ground_truth).empty()) return;
+  detail::requireTopic(bag, name, t.ground_truth, {"geometry_msgs/PoseStamped"});
+  detail::forEachMessage<geometry_msgs::PoseStamped>(bag, name, t.ground_truth,
+                                                     [&](const geometry_msgs::PoseStamped& m) {
+                                                       truth.push_back(fromPoseMsg(m));
+                                                     });
+}
+
+// Subtracts the first stamp of the IMU, odometry and colour streams from every time.
+void BagReader::Impl::rebase() {
+  TimeNs t0 = next_frame ? next_frame->t_ns : INT64_MAX;
+  if (!imu.empty()) t0 = std::min(t0, imu.front().t_ns);
+  if (!wheel.empty()) t0 = std::min(t0, wheel.front().t_ns);
+  if (t0 == INT64_MAX) return;
+  origin = t0;
+  for (auto& s : imu) s.t_ns -= origin;
+  for (auto& s : wheel) s.t_ns -= origin;
+  for (auto& p : truth) p.t = toSec(toNs(p.t) - origin);
+  if (next_frame) next_frame->t_ns -= origin;
+}
+
+void BagReader::Impl::pullFrame() {
+  next_frame = frames->next();
+  if (next_frame) next_frame->t_ns -= origin;
+}
+
+BagReader::BagReader(const std::string& path, const Calibration& calib, const ImportOptions& opts)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& d = *impl_;
+  d.name = path;
+  d.calib = calib;
+  d.opts = opts;
+  d.open(path);
+  d.readSmallTopics();
+  d.frames = std::make_unique<detail::FrameStream>(d.bag, path, opts.topics.rgb, opts.topics.depth, calib.cam,
+                                                   opts.pair_tolerance_s);
+  d.next_frame = d.frames->next();
+  if (opts.rebase_time) d.rebase();
+}
+
+BagReader::~BagReader() = default;
+
+bool BagReader::next(Measurement& m) {
+  Impl& d = *impl_;
+  const bool has_imu = d.i_imu < d.imu.size(), has_wheel = d.i_wheel < d.wheel.size();
+  const TimeNs t_imu = has_imu ? d.imu[d.i_imu].t_ns : INT64_MAX;
+  const TimeNs t_wheel = has_wheel ? d.wheel[d.i_wheel].t_ns : INT64_MAX;
+  const TimeNs t_frame = d.next_frame ? d.next_frame->t_ns : INT64_MAX;
+  // Ties: IMU < wheel < RGB-D (the dataset's and the simulator's order).
+  if (has_imu && t_imu <= t_wheel && t_imu <= t_frame) {
+    m = d.imu[d.i_imu++];
+  } else if (has_wheel && t_wheel <= t_frame) {
+    m = d.wheel[d.i_wheel++];
+  } else if (d.next_frame) {
+    m = std::move(*d.next_frame);
+    ++d.delivered_frames;
+    d.pullFrame();
+  } else {
+    return false;
+  }
+  return true;
+}
+
+const Calibration& BagReader::calibration() const { return impl_->calib; }
+const std::vector<StampedPose>& BagReader::truth() const { return impl_->truth; }
+std::size_t BagReader::count() const {
+  return impl_->imu.size() + impl_->wheel.size() + impl_->frames->colorCount();
+}
+TimeNs BagReader::timeOrigin() const { return impl_->origin; }
+
+ImportStats BagReader::stats() const {
+  ImportStats s;
+  s.imu = impl_->imu.size();
+  s.odom = impl_->wheel.size();
+  s.truth = impl_->truth.size();
+  s.frames = impl_->delivered_frames;
+  s.unpaired_color = impl_->frames->unpaired();
+  return s;
+}
+
+}  // namespace gf::ros_interop
