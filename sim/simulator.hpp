@@ -24,6 +24,8 @@ struct TruthSample {
 struct FaultEvent {
   std::string type;
   double start_s = 0, end_s = 0;
+  std::map<std::string, double> params = {};  // as configured (defaults not filled in)
+  std::string truth = {};  // what it implies, in words (sim/faults/fault_params.hpp)
 };
 
 class Simulator {

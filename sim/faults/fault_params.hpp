@@ -10,6 +10,18 @@
 //   motion_blur  exposure_s (s, default 0.03), subframes (default 8)
 //   people       (no parameters): the world's walkers (sim/faults/people.hpp) walk only inside
 //                the window(s); without a people fault they always walk
+//   dynamic_objects  (no parameters): the walkers are always in view but walk only inside the
+//                window(s) and stand still (frozen where they stopped) outside
+//   push         force_n (N, default 200), dir_deg (deg, world direction of the force, default
+//                90 = +y); alias collision. The force acts on the chassis' centre of mass for
+//                the whole window (impulse = force_n * (end - start))
+//   light_change scale (unitless, default 0.05): every light and the headlight scaled by this
+//                factor; period_s (s, default 0 = switched once for the window): > 0 flickers,
+//                scale in the first half of each period, nominal in the second
+//   imu_dropout, wheel_dropout, camera_dropout  (no parameters): no samples of that stream
+//                inside the window
+//   wheel_noise_burst  v_std (m/s, default 0.1), omega_std (rad/s, default 0.2): extra white
+//                Gaussian noise on the reported speed and yaw rate (ticks unchanged)
 //   gnss_blockage, gnss_few_sats (count), gnss_nlos (count, bias_m, cn0_drop_db): see
 //                sim/faults/gnss_faults.hpp
 #pragma once
@@ -29,5 +41,11 @@ const std::vector<std::string>& faultParamNames(const std::string& type);
 
 /// Throws std::runtime_error for an unknown type, an unknown parameter or a bad window.
 void validateFault(const FaultSpec& f);
+
+/// What the fault implies, in words (written with the fault timeline); empty when unknown.
+const std::string& faultTruth(const std::string& type);
+
+/// Whether wheel odometry is wrong or missing while a fault of this type is active.
+bool invalidatesWheelOdometry(const std::string& type);
 
 }  // namespace gf::sim

@@ -1,6 +1,7 @@
 #include "sim/world/fault_injector.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -28,11 +29,13 @@ bool has(const std::vector<FaultSpec>& faults, const std::string& type) {
 
 }  // namespace
 
-FaultInjector::FaultInjector(const std::vector<FaultSpec>& faults) : faults_(faults) {
+FaultInjector::FaultInjector(const std::vector<FaultSpec>& faults, std::uint64_t seed)
+    : faults_(faults), sensors_(faults, seed), lights_(faults) {
   for (const FaultSpec& f : faults_) {
     validateFault(f);
-    timeline_.push_back({f.type, f.start_s, f.end_s});
+    timeline_.push_back({f.type, f.start_s, f.end_s, f.params, faultTruth(f.type)});
   }
+  push_ = has(faults_, "push") || has(faults_, "collision");
 }
 
 void FaultInjector::bind(const mjModel* m, int base_body) {
@@ -55,6 +58,7 @@ void FaultInjector::bind(const mjModel* m, int base_body) {
   if (has(faults_, "carpet_pull")) {
     carpet_act_ = requireId(m, mjOBJ_ACTUATOR, FaultModelNames::carpet_actuator, "carpet_pull");
   }
+  lights_.bind(m);
   bound_ = true;
 }
 
@@ -64,6 +68,23 @@ void FaultInjector::applyPhysics(mjModel* m, mjData* d, double t_s) {
   if (!wheel_geoms_.empty()) applySlip(m, t_s);
   if (lift_weld_ >= 0) applySuspension(m, d, t_s);
   if (carpet_act_ >= 0) applyCarpet(d, t_s);
+  if (push_) applyPush(d, t_s);
+  if (!lights_.empty()) lights_.apply(m, t_s);
+}
+
+// Sum of the active pushes as a world-frame force on the base's centre of mass.
+void FaultInjector::applyPush(mjData* d, double t_s) const {
+  double fx = 0, fy = 0;
+  for (const FaultSpec& f : faults_) {
+    if ((f.type != "push" && f.type != "collision") || !active(f, t_s)) continue;
+    const double n = faultParam(f, "force_n", 200), dir = faultParam(f, "dir_deg", 90) * M_PI / 180;
+    fx += n * std::cos(dir);
+    fy += n * std::sin(dir);
+  }
+  mjtNum* x = d->xfrc_applied + 6 * base_;
+  x[0] = fx;
+  x[1] = fy;
+  x[2] = 0;
 }
 
 // Lowest friction of the active slip windows, nominal otherwise.
@@ -109,6 +130,7 @@ void FaultInjector::applyCarpet(mjData* d, double t_s) {
 // GNSS faults edit or drop receiver epochs; other measurements pass unchanged.
 void FaultInjector::applySensors(std::vector<Measurement>& batch) {
   if (faults_.empty()) return;
+  sensors_.apply(batch);
   batch.erase(std::remove_if(batch.begin(), batch.end(),
                              [&](Measurement& x) {
                                auto* e = std::get_if<GnssEpoch>(&x);
@@ -144,6 +166,17 @@ bool FaultInjector::peopleVisible(double t_s) const {
     any = true;
   }
   return !any;
+}
+
+double FaultInjector::peopleTime(double t_s) const {
+  bool any = false;
+  double walked = 0;
+  for (const FaultSpec& f : faults_) {
+    if (f.type != "dynamic_objects") continue;
+    any = true;
+    walked += std::max(0.0, std::min(t_s, f.end_s) - f.start_s);
+  }
+  return any ? walked : t_s;
 }
 
 void FaultInjector::applyImage(double t_s, cv::Mat& rgb_bgr8, cv::Mat& depth_m32f) const {

@@ -15,6 +15,7 @@ enum class RngStream : std::uint64_t {
   kWheelNoise = 6,
   kCamera = 7,
   kRideVibration = 8,
+  kFaults = 20,  // wheel_noise_burst (20: clear of streams other modules add)
 };
 
 /// Seed of one stream: splitmix64 of (seed ^ stream constant), so nearby scenario seeds give
