@@ -15,7 +15,8 @@ const std::vector<std::string>& knownFaultTypes() {
   // The fault catalogue (issue #4); the simulator rejects the ones it does not implement yet.
   static const std::vector<std::string> types = {
       "wheel_slip", "suspension", "carpet_pull", "occlusion", "darkness", "motion_blur",
-      "people", "gnss_blockage", "gnss_few_sats", "gnss_nlos"};
+      "people", "gnss_blockage", "gnss_few_sats", "gnss_nlos", "gnss_outage",
+      "gnss_few_satellites", "gnss_multipath", "gnss_noise"};
   return types;
 }
 
