@@ -12,6 +12,7 @@ option(GF_WERROR "Treat warnings as errors" OFF)
 option(GF_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(GF_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GF_BUILD_BENCH "Build Google Benchmark programs" ON)
+option(GF_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang++ only, separate build dir)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_compile_options(-Wall -Wextra)
@@ -58,10 +59,15 @@ if(GF_BUILD_BENCH)
   target_compile_definitions(render_bench PRIVATE GF_SOURCE_DATA_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 
+if(GF_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()
+
 if(GF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
 
 install(DIRECTORY assets/ DESTINATION share/groundfusion/assets)
+install(PROGRAMS tools/plot_run.py DESTINATION share/groundfusion/tools)
 install(DIRECTORY scenarios/ DESTINATION share/groundfusion/scenarios FILES_MATCHING PATTERN "*.yaml" PATTERN "*.md")

@@ -70,8 +70,14 @@ void writeReport(const std::string& path, const Scenario& s, const nlohmann::jso
     o << "| " << k << " | " << num(v["ate_rmse_m"]) << " | " << num(v["drift_pct"]) << " |\n";
   o << "\n## Timing\n\n| measure | value |\n|---|---|\n";
   for (const auto& [k, v] : r["timing"].items()) o << "| " << k << " | " << num(v) << " |\n";
-  if (with_plots)
+  if (with_plots) {
     o << "\n## Plots\n\n![trajectories](plots/trajectory_xy.png)\n\n![error](plots/ate_over_time.png)\n";
+    const auto timeline = std::filesystem::path(path).parent_path() / "plots" / "timeline.png";
+    if (std::filesystem::exists(timeline))
+      o << "\n![timeline: error, features, detections (fault windows shaded), motion statistics](plots/timeline.png)\n";
+    else
+      o << "\n(No timeline figure: it needs Debian's python3-matplotlib and tools/plot_run.py.)\n";
+  }
   o << "\nFiles: `trajectory.tum`, `groundtruth.tum` (TUM, body frame), `events.jsonl`, `faults.jsonl`, "
        "`results.json`, `scenario.effective.yaml`, `estimator.effective.json`.\n";
   writeFileAtomically(path, [&](std::ostream& out) { out << o.str(); });

@@ -5,6 +5,7 @@
 
 #include "estimator/io/atomic_file.hpp"
 #include "scenarios/report/report.hpp"
+#include "scenarios/report/timeline_plot.hpp"
 #include "scenarios/run/checks.hpp"
 #include "scenarios/run/detection.hpp"
 #include "scenarios/run/metrics.hpp"
@@ -85,7 +86,10 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
                  {"gating", s.gating}, {"gating_reason", s.gating_reason},
                  {"passed", out.passed}, {"checks", jchecks}, {"metrics", metrics},
                  {"baselines", baselines}, {"timing", timingJson(rec)}};
-  if (opts.plots) writePlots(dir.string(), rec, est_eval, baseline_evals);
+  if (opts.plots) {
+    writePlots(dir.string(), rec, est_eval, baseline_evals);
+    writeTimelinePlot(dir.string(), s.checks.accuracy.align, s.name + " (seed " + std::to_string(s.sim.seed) + ")");
+  }
   writeReport((dir / "report.md").string(), s, out.results, opts.plots);
   writeJson((dir / "results.json").string(), out.results);  // last: its presence = run complete
   return out;
