@@ -16,7 +16,9 @@ const std::vector<std::string>& knownFaultTypes() {
   static const std::vector<std::string> types = {
       "wheel_slip", "suspension", "carpet_pull", "occlusion", "darkness", "motion_blur",
       "people", "gnss_blockage", "gnss_few_sats", "gnss_nlos", "gnss_outage",
-      "gnss_few_satellites", "gnss_multipath", "gnss_noise"};
+      "gnss_few_satellites", "gnss_multipath", "gnss_noise", "dynamic_objects", "push",
+      "collision", "light_change", "imu_dropout", "wheel_dropout", "camera_dropout",
+      "wheel_noise_burst"};
   return types;
 }
 
@@ -98,6 +100,7 @@ void parseTop(StrictMap& top, Scenario& s) {
   if (top.has("faults")) detail::parseFaults(top.raw("faults"), s.file, s.sim.duration_s, s.sim.faults);
   parseEstimator(top.child("estimator"), s);
   detail::parseChecks(top.child("checks"), s.checks);
+  if (top.has("map")) s.map = loadMapOptions(top.raw("map"), s.file, "map");
   top.finish();
 }
 
