@@ -7,6 +7,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "estimator/mapping/map_options.hpp"
 #include "sim/sim_config.hpp"
 
 namespace gf {
@@ -61,6 +62,7 @@ struct Scenario {
   std::vector<std::string> estimator_overrides;  // "key=value"
   std::vector<std::string> baselines;         // baselines to run on the same data
   Checks checks;
+  MapOptions map;              // the `map:` section (dense colour map, off by default)
   YAML::Node effective;        // the YAML actually used (after quick + --set), for the run folder
 };
 

@@ -59,6 +59,7 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
   nlohmann::json metrics = accuracyMetrics(rec.truth, rec.estimate, align, &est_eval);
   metrics.update(initMetrics(rec.events));
   metrics["events"] = rec.events.size();
+  if (!rec.map_metrics.is_null()) metrics.update(rec.map_metrics);
   if (!s.checks.detections.empty()) {
     std::vector<double> frames;
     for (const auto& t : rec.timings) frames.push_back(toSec(t.t_ns));

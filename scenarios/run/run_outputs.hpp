@@ -23,6 +23,7 @@ struct RunRecord {
   std::vector<Event> events;
   std::vector<Estimator::FrameTiming> timings;
   nlohmann::json estimator_config;
+  nlohmann::json map_metrics;          // dense map metrics (scenarios/run/map_eval.hpp), null when off
   double sim_time_s = 0;      // scenario time covered, s
   double source_ms = 0;       // wall time spent producing measurements (sim or disk), ms
   double estimator_ms = 0;    // wall time spent in the estimator, ms

@@ -6,6 +6,7 @@
 #include "estimator/backend/estimator.hpp"
 #include "estimator/baselines/baseline.hpp"
 #include "scenarios/core/data_paths.hpp"
+#include "scenarios/run/map_eval.hpp"
 #include "scenarios/run/progress.hpp"
 #include "scenarios/run/run_outputs.hpp"
 #include "scenarios/run/variants.hpp"
@@ -81,6 +82,7 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
   if (!opts.record_dir.empty())
     writer = std::make_unique<sim::DatasetWriter>(opts.record_dir, source.calibration());
 
+  std::unique_ptr<MapSession> map = makeMapSession(scenario, opts.map, source);  // null when off
   RunRecord rec;
   std::vector<Event> events;
   const auto wall0 = Clock::now();
@@ -89,6 +91,7 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
     const auto t0 = Clock::now();
     estimator.feed(m);
     rec.estimator_ms += msSince(t0);
+    if (map) map->afterFeed(m, estimator);
     for (auto& e : estimator.drainEvents()) events.push_back(std::move(e));
     for (auto& b : baselines) b->feed(m);
     for (auto& v : variants) {
@@ -123,6 +126,7 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
     writer->finish();
   }
   rec.estimator_config = toJson(est_opts);
+  if (map) rec.map_metrics = map->finish(scenario, rec, opts.out_dir);
   return writeRunOutputs(scenario, rec, opts);
 }
 

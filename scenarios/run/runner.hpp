@@ -17,6 +17,7 @@ struct RunOptions {
   bool progress = false;        // progress bar on stderr
   bool baselines = true;        // run the scenario's baselines too
   bool plots = true;            // write plots/*.png
+  bool map = false;             // build the dense colour map even when the scenario's map is off
 };
 
 struct RunOutput {
