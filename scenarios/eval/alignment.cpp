@@ -97,6 +97,43 @@ Sim3 alignPosYaw(const std::vector<Eigen::Vector3d>& est, const std::vector<Eige
   return out;
 }
 
+double secondaryExtent(const std::vector<Eigen::Vector3d>& gt) {
+  if (gt.empty()) return 0.0;
+  const Eigen::Vector3d mu = centroid(gt);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : gt) cov += (p - mu) * (p - mu).transpose();
+  cov /= static_cast<double>(gt.size());
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(cov);
+  return std::sqrt(std::max(0.0, svd.singularValues()(1)));
+}
+
+Sim3 alignFromOrientations(const std::vector<Pose>& est, const std::vector<Pose>& gt, bool yaw_only) {
+  if (est.size() != gt.size() || est.empty())
+    throw InputError("orientation alignment needs matched pose pairs, got " + std::to_string(est.size()) +
+                     " and " + std::to_string(gt.size()));
+  Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d mu_e = Eigen::Vector3d::Zero(), mu_g = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < est.size(); ++i) {
+    sum += (gt[i].q * est[i].q.conjugate()).toRotationMatrix();
+    mu_e += est[i].p;
+    mu_g += gt[i].p;
+  }
+  mu_e /= double(est.size());
+  mu_g /= double(est.size());
+  Sim3 out;
+  if (yaw_only) {  // argmax_θ tr(Rz(θ)ᵀ Σ): θ = atan2(Σ10 − Σ01, Σ00 + Σ11)
+    out.R = Eigen::AngleAxisd(std::atan2(sum(1, 0) - sum(0, 1), sum(0, 0) + sum(1, 1)),
+                              Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  } else {  // projection of the sum onto SO(3)
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(sum, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Vector3d S(1.0, 1.0, 1.0);
+    if (svd.matrixU().determinant() * svd.matrixV().determinant() < 0.0) S(2) = -1.0;
+    out.R = svd.matrixU() * S.asDiagonal() * svd.matrixV().transpose();
+  }
+  out.t = mu_g - out.R * mu_e;
+  return out;
+}
+
 Sim3 align(const std::vector<Eigen::Vector3d>& est, const std::vector<Eigen::Vector3d>& gt,
            AlignMode mode) {
   switch (mode) {

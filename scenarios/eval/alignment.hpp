@@ -40,6 +40,14 @@ Sim3 umeyama(const std::vector<Eigen::Vector3d>& est, const std::vector<Eigen::V
 /// 4-DoF least squares: yaw about z and a translation, no scale, closed form.
 Sim3 alignPosYaw(const std::vector<Eigen::Vector3d>& est, const std::vector<Eigen::Vector3d>& gt);
 
+/// Spread of the ground-truth positions along their second principal axis, m (0 for a point
+/// or a straight line: then a position-only alignment leaves a rotation undetermined).
+double secondaryExtent(const std::vector<Eigen::Vector3d>& gt);
+
+/// Rotation fallback for degenerate geometry: R (SE3) or its yaw only (POSYAW) as the chordal
+/// mean of R_gt_i R_est_iᵀ over the matched poses, t from the centroids, s = 1.
+Sim3 alignFromOrientations(const std::vector<Pose>& est, const std::vector<Pose>& gt, bool yaw_only);
+
 /// Dispatch on the mode (NONE gives the identity).
 Sim3 align(const std::vector<Eigen::Vector3d>& est, const std::vector<Eigen::Vector3d>& gt,
            AlignMode mode);

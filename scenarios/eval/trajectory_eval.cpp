@@ -79,6 +79,16 @@ EvalResult evaluate(const std::vector<StampedPose>& gt, const std::vector<Stampe
   r.matched_duration_s = a.est.back().t - a.est.front().t;
 
   r.alignment = align(positions(a.est), positions(a.gt), options.align);
+  const bool rigid = options.align == AlignMode::SE3 || options.align == AlignMode::POSYAW;
+  if (rigid && secondaryExtent(positions(a.gt)) < options.degenerate_extent_m) {
+    std::vector<Pose> pe, pg;
+    for (std::size_t i = 0; i < a.est.size(); ++i) {
+      pe.push_back(a.est[i].T);
+      pg.push_back(a.gt[i].T);
+    }
+    r.alignment = alignFromOrientations(pe, pg, options.align == AlignMode::POSYAW);
+    r.rotation_from_orientations = true;
+  }
   r.gt_matched = std::move(a.gt);
   r.est_aligned.reserve(a.est.size());
   for (const auto& e : a.est) r.est_aligned.push_back({e.t, r.alignment.apply(e.T)});

@@ -29,6 +29,7 @@ struct EvalOptions {
   std::vector<double> rpe_deltas_s{1.0};         // s, time deltas
   RpePairing rpe_pairing = RpePairing::FirstBeyond;  // KITTI/OpenVINS; Nearest = evo all_pairs
   double rpe_rel_tol = 0.1;                      // relative delta tolerance (Nearest only)
+  double degenerate_extent_m = 0.01;             // m, below: rotation from orientations (SE3/POSYAW)
 };
 
 struct EvalResult {
@@ -42,6 +43,7 @@ struct EvalResult {
   double matched_duration_s = 0.0; // time from the first to the last matched pose, s
 
   Sim3 alignment;                  // p_gt ≈ s R p_est + t
+  bool rotation_from_orientations = false;  // degenerate geometry: see evaluate()
   ErrorStats ate_trans_m;          // ATE translation, m
   ErrorStats ate_rot_deg;          // ATE rotation, deg
   std::vector<RpeResult> rpe;      // distance segments first, then time deltas
@@ -54,7 +56,12 @@ struct EvalResult {
   std::string table() const;
 };
 
-/// Evaluate `est` against `gt` (each sorted by time, as readTum returns them). Throws
+/// Evaluate `est` against `gt` (each sorted by time, as readTum returns them). Alignment as
+/// evo's (Umeyama on positions), except when the ground truth is a point or a straight line
+/// (second principal extent < EvalOptions::degenerate_extent_m): positions then leave a rotation
+/// undetermined (evo returns an arbitrary one, e.g. 40-150 deg "rotation errors" for a parked
+/// robot), so the SE3/POSYAW rotation comes from the orientations (alignFromOrientations) and
+/// rotation_from_orientations is set. SIM3 and NONE are never changed. Throws
 /// InputError for invalid options or fewer than 3 matched poses (no overlap).
 EvalResult evaluate(const std::vector<StampedPose>& gt, const std::vector<StampedPose>& est,
                     const EvalOptions& options = {});

@@ -55,6 +55,7 @@ nlohmann::json EvalResult::toJson() const {
   j["matched_length_m"] = matched_length_m;
   j["matched_duration_s"] = matched_duration_s;
   j["alignment"] = alignmentJson(alignment, options.align);
+  j["alignment"]["rotation_from_orientations"] = rotation_from_orientations;
   j["ate"] = {{"translation_m", ate_trans_m.toJson()}, {"rotation_deg", ate_rot_deg.toJson()}};
   j["rpe"] = nlohmann::json::array();
   for (const auto& r : rpe) j["rpe"].push_back(rpeJson(r));
@@ -70,6 +71,8 @@ std::string EvalResult::table() const {
                                 toString(options.rpe_pairing));
   out += fmt::format("  poses      gt {}, est {}, matched {} ({} gt interpolated)\n", gt_poses,
                      est_poses, matched, interpolated);
+  if (rotation_from_orientations)
+    out += "  note       ground truth is a point or a line: alignment rotation from orientations\n";
   out += fmt::format("  length     gt {:.3f} m; matched part {:.3f} m over {:.3f} s\n",
                      gt_length_m, matched_length_m, matched_duration_s);
   out += fmt::format("  alignment  scale {:.6f}, t [{:.4f} {:.4f} {:.4f}] m, yaw {:.3f} deg, "

@@ -251,3 +251,59 @@ TEST(TrajectoryEval, JsonAndTableCarryTheNumbers) {
 
 }  // namespace
 }  // namespace gf::eval
+
+namespace gf::eval {
+namespace {
+
+/// A parked robot: position noise of 1 mm, orientation noise of 0.2 deg, estimate in a frame
+/// rotated by 70 deg yaw about a far point.
+Traj parked(std::uint64_t seed, double noise_m, double noise_rad) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> n(0.0, 1.0);
+  Traj t;
+  for (int i = 0; i < 200; ++i) {
+    const Eigen::Vector3d p(2.0 + noise_m * n(rng), -1.0 + noise_m * n(rng), 0.1 + noise_m * n(rng));
+    t.push_back({0.1 * i, Pose(rpy(noise_rad * n(rng), noise_rad * n(rng), 0.4 + noise_rad * n(rng)), p)});
+  }
+  return t;
+}
+
+TEST(TrajectoryEval, ParkedRobotRotationComesFromOrientations) {
+  const Traj gt = parked(1, 0.0, 0.0);
+  const Sim3 frame = makeSim3(rpy(0, 0, 70 * M_PI / 180), Eigen::Vector3d(3, 1, 0), 1.0);
+  const Traj est = transformed(parked(2, 0.001, 0.2 * M_PI / 180), frame);
+  for (AlignMode m : {AlignMode::SE3, AlignMode::POSYAW}) {
+    const EvalResult r = evaluate(gt, est, mode(m));
+    EXPECT_TRUE(r.rotation_from_orientations);
+    EXPECT_LT(r.ate_rot_deg.rmse, 0.5) << toString(m);  // the injected 0.2 deg noise, not 40-150 deg
+    EXPECT_LT(r.ate_trans_m.rmse, 0.003) << toString(m);
+    EXPECT_NEAR(std::atan2(r.alignment.R(1, 0), r.alignment.R(0, 0)) * 180 / M_PI, -70.0, 0.2);
+    EXPECT_TRUE(r.toJson()["alignment"]["rotation_from_orientations"].get<bool>());
+  }
+}
+
+TEST(TrajectoryEval, MovingTrajectoriesKeepThePositionAlignment) {
+  const Traj gt = circle();
+  const Sim3 T = makeSim3(rpy(0.3, -0.2, 1.1), Eigen::Vector3d(4, -2, 1), 1.0);
+  Traj est = transformed(gt, T);
+  for (auto& sp : est) sp.T.q = sp.T.q * Eigen::Quaterniond(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()));
+  const EvalResult r = evaluate(gt, est, mode(AlignMode::SE3));
+  EXPECT_FALSE(r.rotation_from_orientations);
+  EXPECT_LT(r.ate_trans_m.rmse, 1e-9);                      // positions decide the alignment
+  EXPECT_NEAR(r.ate_rot_deg.rmse, 0.2 * 180 / M_PI, 1e-6);  // the orientation bias stays visible
+}
+
+TEST(Alignment, SecondaryExtentOfPointLineAndPlane) {
+  std::vector<Eigen::Vector3d> line, plane;
+  for (int i = 0; i < 20; ++i) {
+    line.emplace_back(0.5 * i, 0.25 * i, 0);
+    plane.emplace_back(std::cos(0.3 * i), std::sin(0.3 * i), 0);
+  }
+  EXPECT_LT(secondaryExtent(line), 1e-9);
+  EXPECT_GT(secondaryExtent(plane), 0.5);
+  EXPECT_EQ(secondaryExtent({}), 0.0);
+  EXPECT_THROW(alignFromOrientations({Pose()}, {}, false), InputError);
+}
+
+}  // namespace
+}  // namespace gf::eval
