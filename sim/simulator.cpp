@@ -20,6 +20,10 @@ const std::vector<FaultEvent>& Simulator::faultTimeline() const {
   return impl_->faults->timeline();
 }
 
+const std::vector<WheelTruthSample>& Simulator::wheelTruth() const {
+  return impl_->wheel_truth;
+}
+
 double Simulator::time() const { return toSec(std::max<TimeNs>(impl_->released_ns, 0)); }
 
 }  // namespace gf::sim

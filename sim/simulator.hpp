@@ -20,6 +20,14 @@ struct TruthSample {
   Eigen::Vector3d omega_b = Eigen::Vector3d::Zero();// body angular velocity in body, rad/s
 };
 
+/// Per-wheel contact truth (index 0 = left, 1 = right) at one physics step.
+struct WheelTruthSample {
+  TimeNs t_ns = 0;
+  double rim_mps[2] = {0, 0};     // wheel spin rate * true radius (forward positive), m/s
+  double ground_mps[2] = {0, 0};  // wheel-centre velocity along the body's heading, m/s
+  bool contact[2] = {false, false};  // the wheel's collision geom touches something
+};
+
 /// What was injected and when (true start and end, seconds on the scenario clock).
 struct FaultEvent {
   std::string type;
@@ -47,6 +55,8 @@ class Simulator {
   /// Ground truth so far, at physics rate.
   const std::vector<TruthSample>& truth() const;
   const std::vector<FaultEvent>& faultTimeline() const;
+  /// Per-wheel contact truth so far, every 10 ms (slip = rim_mps - ground_mps).
+  const std::vector<WheelTruthSample>& wheelTruth() const;
   double time() const;  // s
 
  private:

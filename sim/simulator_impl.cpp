@@ -29,6 +29,7 @@ Simulator::Impl::Impl(const SimConfig& c) : cfg(c) {
 void Simulator::Impl::build() {
   const mjModel* m = model.get();
   robot = std::make_unique<DiffDriveRobot>(m);
+  wheel_probe = std::make_unique<WheelContactProbe>(m, robot->baseBodyId(), robot->wheelRadius());
   follower = std::make_unique<RouteFollower>(cfg.route);
   dt_ns = toNs(m->opt.timestep);
   end_ns = toNs(cfg.duration_s);
@@ -108,6 +109,7 @@ void Simulator::Impl::sampleState(TimeNs t) {
     s.v_w = robot->v_w(m, d);
     s.omega_b = robot->omega_b(m, d);
     truth.push_back(s);
+    if (t % 10000000 == 0) wheel_truth.push_back(wheel_probe->sample(m, d, t));
   }
   if (cfg.imu.enabled) sampleImu(t);
   if (cfg.wheel.enabled) {

@@ -21,6 +21,7 @@
 #include "sim/robot/diff_drive.hpp"
 #include "sim/robot/ride_vibration.hpp"
 #include "sim/robot/route_follower.hpp"
+#include "sim/robot/wheel_truth.hpp"
 #include "sim/sensors/imu_model.hpp"
 #include "sim/sensors/wheel_model.hpp"
 #include "sim/simulator.hpp"
@@ -53,6 +54,8 @@ struct Simulator::Impl {
   WarningMonitor warnings;
   Calibration calib;
   std::vector<TruthSample> truth;
+  std::unique_ptr<WheelContactProbe> wheel_probe;  // per-wheel contact truth
+  std::vector<WheelTruthSample> wheel_truth;        // every 10 ms
 
   TimeNs dt_ns = 0;             // physics step, ns
   TimeNs end_ns = 0;            // scenario duration, ns
