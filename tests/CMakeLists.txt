@@ -58,3 +58,13 @@ add_test(NAME scenario.replay_identical
                  ${CMAKE_SOURCE_DIR}/scenarios/office3.yaml ${CMAKE_BINARY_DIR}/runs/replay_identical)
 set_tests_properties(scenario.replay_identical PROPERTIES LABELS scenario TIMEOUT 1200
                      ENVIRONMENT "GF_DATA_DIR=${CMAKE_SOURCE_DIR}")
+
+# ROS 1 bag export/import round trip (#12; only with GF_BUILD_ROS): rosbag info + Python rosbag
+# readback, and bag replay == dataset replay (label `scenario`, ~25 s).
+if(TARGET gf_ros)
+  add_test(NAME scenario.rosbag_roundtrip
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/interop/rosbag_roundtrip.sh $<TARGET_FILE:groundfusion>
+                   ${CMAKE_SOURCE_DIR}/scenarios/office3.yaml ${CMAKE_BINARY_DIR}/runs/rosbag_roundtrip)
+  set_tests_properties(scenario.rosbag_roundtrip PROPERTIES LABELS scenario TIMEOUT 600
+                       ENVIRONMENT "GF_DATA_DIR=${CMAKE_SOURCE_DIR}")
+endif()
