@@ -12,7 +12,8 @@
 
 namespace gf::dataset {
 
-constexpr int kVersion = 1;                                  // dataset.json "version"
+constexpr int kVersion = 2;                                  // dataset.json "version" (2: GNSS)
+constexpr int kMinVersion = 1;                               // oldest version the reader accepts
 constexpr const char* kFormatName = "groundfusion-dataset";  // dataset.json "format"
 
 constexpr const char* kManifestFile = "dataset.json";   // written last: marks the dataset complete
@@ -25,6 +26,12 @@ constexpr const char* kFaultsFile = "faults.jsonl";
 constexpr const char* kRgbDir = "rgb";
 constexpr const char* kDepthDir = "depth";
 constexpr const char* kSegmentDir = "segment";
+constexpr const char* kGnssDir = "gnss";
+constexpr const char* kGnssEpochsFile = "gnss/epochs.csv";  // bit-exact GnssEpoch stream
+constexpr const char* kGnssObsFile = "gnss/obs.rnx";        // RINEX 3 observations (other tools)
+constexpr const char* kGnssNavFile = "gnss/nav.rnx";        // RINEX 3 navigation (ephemeris used)
+constexpr const char* kGnssTruthFile = "gnss/truth.csv";    // antenna + receiver clock truth
+constexpr const char* kGnssSatellitesFile = "gnss/satellites.csv";  // per epoch and satellite
 
 constexpr const char* kImuHeader = "t_ns,wx,wy,wz,ax,ay,az";
 constexpr const char* kWheelHeader = "t_ns,v_mps,omega_radps,ticks_left,ticks_right";

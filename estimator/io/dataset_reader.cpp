@@ -6,6 +6,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "estimator/gnss/gnss_epoch_csv.hpp"
 #include "estimator/io/dataset_format.hpp"
 #include "estimator/io/strict_yaml.hpp"
 
@@ -56,6 +57,7 @@ DatasetReader::DatasetReader(const std::string& dir) : dir_(dir) {
   readWheel();
   readFrames();
   readFaults();
+  readGnss();
   checkCounts();
 }
 
@@ -73,9 +75,10 @@ void DatasetReader::readManifest() {
   if (!manifest_.is_object() || manifest_.value("format", "") != dataset::kFormatName)
     throw InputError(path + ": expected \"format\": \"" + dataset::kFormatName + "\"");
   if (!manifest_.contains("version") || !manifest_["version"].is_number_integer() ||
-      manifest_["version"].get<int>() != dataset::kVersion)
-    throw InputError(path + ": expected \"version\": " + std::to_string(dataset::kVersion) +
-                     " (this reader's format version), got " + manifest_.value("version", nlohmann::json()).dump());
+      manifest_["version"].get<int>() < dataset::kMinVersion ||
+      manifest_["version"].get<int>() > dataset::kVersion)
+    throw InputError(path + ": expected \"version\": " + std::to_string(dataset::kMinVersion) +
+                     ".." + std::to_string(dataset::kVersion) + " (this reader's format versions), got " + manifest_.value("version", nlohmann::json()).dump());
   if (!manifest_.contains("counts") || !manifest_["counts"].is_object())
     throw InputError(path + ": expected a \"counts\" object");
 }
@@ -146,6 +149,11 @@ void DatasetReader::readFaults() {
   }
 }
 
+void DatasetReader::readGnss() {
+  const fs::path path = fs::path(dir_) / dataset::kGnssEpochsFile;
+  if (fs::exists(path)) gnss_ = gnss::readGnssEpochsCsv(path.string(), dataset::kGnssEpochsFile);
+}
+
 void DatasetReader::checkCounts() const {
   const std::string file = dataset::kManifestFile;
   const nlohmann::json& c = manifest_["counts"];
@@ -159,9 +167,7 @@ void DatasetReader::checkCounts() const {
   check("imu", imu_.size(), dataset::kImuFile);
   check("wheel", wheel_.size(), dataset::kWheelFile);
   check("rgbd", frames_.size(), dataset::kRgbdFile);
-  if (c.contains("gnss") && countOf(c, "gnss", file) != 0)
-    throw InputError(file + ": counts.gnss > 0, but format version " +
-                     std::to_string(dataset::kVersion) + " stores no GNSS observations");
+  if (c.contains("gnss")) check("gnss", gnss_.size(), dataset::kGnssEpochsFile);
 }
 
 std::string DatasetReader::groundTruthPath() const {
@@ -200,14 +206,17 @@ RgbdFrame DatasetReader::loadFrame(const FrameRef& f) const {
 bool DatasetReader::next(Measurement& m) {
   const TimeNs ti = headTime(imu_, i_imu_), tw = headTime(wheel_, i_wheel_);
   const TimeNs tf = i_frame_ < frames_.size() ? frames_[i_frame_].t_ns : kNoTime;
-  if (ti == kNoTime && tw == kNoTime && tf == kNoTime) return false;
-  // Smallest time wins; on a tie the lower type rank (IMU < wheel < RGB-D) wins.
-  if (ti <= tw && ti <= tf) {
+  const TimeNs tg = i_gnss_ < gnss_.size() ? gnss_[i_gnss_].t_ns : kNoTime;
+  if (ti == kNoTime && tw == kNoTime && tf == kNoTime && tg == kNoTime) return false;
+  // Smallest time wins; on a tie the lower type rank (IMU < wheel < RGB-D < GNSS) wins.
+  if (ti <= tw && ti <= tf && ti <= tg) {
     m = imu_[i_imu_++];
-  } else if (tw <= tf) {
+  } else if (tw <= tf && tw <= tg) {
     m = wheel_[i_wheel_++];
-  } else {
+  } else if (tf <= tg) {
     m = loadFrame(frames_[i_frame_++]);
+  } else {
+    m = gnss_[i_gnss_++];
   }
   return true;
 }

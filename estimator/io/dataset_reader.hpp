@@ -40,7 +40,7 @@ class DatasetReader {
   bool next(Measurement& m);
 
   /// Total number of measurements in the stream (IMU + wheel + RGB-D + GNSS).
-  std::size_t count() const { return imu_.size() + wheel_.size() + frames_.size(); }
+  std::size_t count() const { return imu_.size() + wheel_.size() + frames_.size() + gnss_.size(); }
 
   /// The parsed dataset.json.
   const nlohmann::json& manifest() const { return manifest_; }
@@ -63,6 +63,7 @@ class DatasetReader {
   void readWheel();
   void readFrames();
   void readFaults();
+  void readGnss();
   void checkCounts() const;
   RgbdFrame loadFrame(const FrameRef& f) const;
 
@@ -72,8 +73,9 @@ class DatasetReader {
   std::vector<ImuSample> imu_;
   std::vector<WheelSample> wheel_;
   std::vector<FrameRef> frames_;
+  std::vector<GnssEpoch> gnss_;  // gnss/epochs.csv (format version 2)
   std::vector<DatasetFault> faults_;
-  std::size_t i_imu_ = 0, i_wheel_ = 0, i_frame_ = 0;  // next unread element of each stream
+  std::size_t i_imu_ = 0, i_wheel_ = 0, i_frame_ = 0, i_gnss_ = 0;  // next unread of each stream
 };
 
 }  // namespace gf

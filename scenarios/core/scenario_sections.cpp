@@ -93,6 +93,7 @@ void parseSensors(StrictMap m, sim::SimConfig& out) {
   wh.getInRange("v_noise_std", w.v_noise_std, 0, 10);
   wh.getInRange("omega_noise_std", w.omega_noise_std, 0, 10);
   wh.finish();
+  if (m.has("gnss")) parseGnss(m.child("gnss"), out.gnss);
   m.finish();
   if (c.depth_min_m >= c.depth_max_m)
     cam.fail(cam.node(), "sensors.camera: expected depth_min_m < depth_max_m");

@@ -7,9 +7,11 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "estimator/gnss/gnss_epoch_csv.hpp"
 #include "estimator/io/atomic_file.hpp"
 #include "estimator/io/dataset_format.hpp"
 #include "estimator/io/tum.hpp"
+#include "sim/gnss/gnss_export.hpp"
 
 namespace gf::sim {
 namespace fs = std::filesystem;
@@ -69,7 +71,32 @@ void DatasetWriter::write(const Measurement& m) {
   if (const auto* s = std::get_if<ImuSample>(&m)) return writeImu(*s);
   if (const auto* s = std::get_if<WheelSample>(&m)) return writeWheel(*s);
   if (const auto* f = std::get_if<RgbdFrame>(&m)) return writeFrame(*f, nullptr);
-  ++n_gnss_skipped_;  // GnssEpoch: RINEX output comes with format version 2
+  writeGnss(std::get<GnssEpoch>(m));
+}
+
+void DatasetWriter::writeGnss(const GnssEpoch& e) {
+  checkIncreasing("GNSS", n_gnss_, last_gnss_, e.t_ns);
+  if (n_gnss_ == 0) {
+    std::error_code ec;
+    fs::create_directories(fs::path(dir_) / dataset::kGnssDir, ec);
+    gnss_ = openCsv(fs::path(dir_) / dataset::kGnssEpochsFile, gnss::kGnssEpochsHeader);
+  }
+  gnss::writeGnssEpochRows(gnss_, e);
+  gnss_epochs_.push_back(e);
+  noteTime(e.t_ns);
+  last_gnss_ = e.t_ns;
+  ++n_gnss_;
+}
+
+void DatasetWriter::writeGnssTruth(const GnssTruthLog& log) {
+  checkOpen();
+  std::error_code ec;
+  fs::create_directories(fs::path(dir_) / dataset::kGnssDir, ec);
+  writeGnssTruthCsv((fs::path(dir_) / dataset::kGnssTruthFile).string(), log);
+  writeGnssSatellitesCsv((fs::path(dir_) / dataset::kGnssSatellitesFile).string(), log);
+  writeGnssNav((fs::path(dir_) / dataset::kGnssNavFile).string(), log);
+  gnss_approx_ecef_ = log.approx_pos_ecef_m;
+  gnss_rate_hz_ = log.rate_hz;
 }
 
 void DatasetWriter::write(const RgbdFrame& frame, const cv::Mat& segment) {
@@ -155,7 +182,8 @@ void DatasetWriter::writeFaults(const std::vector<FaultEvent>& faults) {
 
 void DatasetWriter::finish() {
   checkOpen();
-  for (std::ofstream* s : {&imu_, &wheel_, &rgbd_}) {
+  for (std::ofstream* s : {&imu_, &wheel_, &rgbd_, &gnss_}) {
+    if (!s->is_open()) continue;
     s->flush();
     if (!*s) throw std::runtime_error(dir_ + ": writing a CSV file failed (disk full?)");
     s->close();
@@ -164,9 +192,11 @@ void DatasetWriter::finish() {
   j["format"] = dataset::kFormatName;
   j["version"] = dataset::kVersion;
   j["counts"] = {{"imu", n_imu_},         {"wheel", n_wheel_}, {"rgbd", n_rgbd_},
-                 {"segment", n_segment_}, {"gnss", 0},         {"truth", n_truth_},
+                 {"segment", n_segment_}, {"gnss", n_gnss_},   {"truth", n_truth_},
                  {"faults", n_faults_}};
-  j["skipped"] = {{"gnss", n_gnss_skipped_}};
+  if (n_gnss_ > 0)
+    writeGnssObs((fs::path(dir_) / dataset::kGnssObsFile).string(), gnss_epochs_,
+                 gnss_approx_ecef_, gnss_rate_hz_);
   j["t_first_ns"] = t_first_;
   j["t_last_ns"] = t_last_;
   j["duration_s"] = toSec(t_last_ - t_first_);

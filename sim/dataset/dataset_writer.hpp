@@ -15,6 +15,7 @@
 
 #include "estimator/types/calibration.hpp"
 #include "estimator/types/measurements.hpp"
+#include "sim/gnss/gnss_truth.hpp"
 #include "sim/simulator.hpp"
 
 namespace gf::sim {
@@ -33,9 +34,9 @@ class DatasetWriter {
   DatasetWriter& operator=(const DatasetWriter&) = delete;
 
   /// Appends one measurement. Per stream, t_ns must strictly increase. An RgbdFrame must hold
-  /// rgb CV_8UC3 and depth CV_16UC1 of the calibration's size. GnssEpoch is not stored yet
-  /// (format version 1; counted in the manifest as skipped). Throws std::invalid_argument on
-  /// bad input, std::runtime_error on I/O failure.
+  /// rgb CV_8UC3 and depth CV_16UC1 of the calibration's size. A GnssEpoch goes to
+  /// gnss/epochs.csv (bit-exact) and, at finish(), gnss/obs.rnx. Throws std::invalid_argument
+  /// on bad input, std::runtime_error on I/O failure.
   void write(const Measurement& m);
   /// An RGB-D frame with its segmentation image (CV_8UC1 or CV_16UC1 labels, same size).
   void write(const RgbdFrame& frame, const cv::Mat& segment);
@@ -44,16 +45,20 @@ class DatasetWriter {
   void writeTruth(const std::vector<TruthSample>& truth);
   /// The injected faults to faults.jsonl ({"type":..,"start":s,"end":s} per line). Call once.
   void writeFaults(const std::vector<FaultEvent>& faults);
+  /// The simulated receiver's truth: gnss/truth.csv, gnss/satellites.csv, gnss/nav.rnx (and the
+  /// approximate position of obs.rnx). Call once, before finish().
+  void writeGnssTruth(const GnssTruthLog& log);
 
   /// Closes the streams and writes dataset.json last. No write after this.
   void finish();
 
-  std::size_t count() const { return n_imu_ + n_wheel_ + n_rgbd_; }
+  std::size_t count() const { return n_imu_ + n_wheel_ + n_rgbd_ + n_gnss_; }
 
  private:
   void writeImu(const ImuSample& s);
   void writeWheel(const WheelSample& s);
   void writeFrame(const RgbdFrame& f, const cv::Mat* segment);
+  void writeGnss(const GnssEpoch& e);
   void writePng(const std::string& rel, const cv::Mat& img) const;
   void noteTime(TimeNs t);
   void checkOpen() const;
@@ -61,10 +66,13 @@ class DatasetWriter {
   std::string dir_;
   Calibration calib_;
   DatasetWriterOptions opt_;
-  std::ofstream imu_, wheel_, rgbd_;
-  std::size_t n_imu_ = 0, n_wheel_ = 0, n_rgbd_ = 0, n_segment_ = 0, n_gnss_skipped_ = 0;
+  std::ofstream imu_, wheel_, rgbd_, gnss_;  // gnss_ opened at the first epoch
+  std::vector<GnssEpoch> gnss_epochs_;         // for obs.rnx at finish()
+  Eigen::Vector3d gnss_approx_ecef_ = Eigen::Vector3d::Zero();
+  double gnss_rate_hz_ = 1;
+  std::size_t n_imu_ = 0, n_wheel_ = 0, n_rgbd_ = 0, n_segment_ = 0, n_gnss_ = 0;
   std::size_t n_truth_ = 0, n_faults_ = 0;
-  TimeNs last_imu_ = 0, last_wheel_ = 0, last_rgbd_ = 0;  // per-stream order checks
+  TimeNs last_imu_ = 0, last_wheel_ = 0, last_rgbd_ = 0, last_gnss_ = 0;  // per-stream order checks
   TimeNs t_first_ = 0, t_last_ = 0;                       // span of the stored measurements
   bool finished_ = false;
 };

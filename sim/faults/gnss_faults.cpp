@@ -1,7 +1,9 @@
 #include "sim/faults/gnss_faults.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
+#include <cstdint>
 
 #include "sim/faults/fault_params.hpp"
 
@@ -35,18 +37,55 @@ std::size_t countParam(const FaultSpec& f, double def) {
   return static_cast<std::size_t>(std::max(0.0, faultParam(f, "count", def)));
 }
 
+void multipath(const FaultSpec& f, GnssEpoch& e) {
+  const double delay = faultParam(f, "delay_m", 15.0), drop = faultParam(f, "cn0_drop_db", 3.0);
+  const int prn = static_cast<int>(faultParam(f, "prn", 0));
+  if (prn <= 0) return reflectWeakest(e, countParam(f, 2), delay, drop);
+  const int sys = static_cast<int>(faultParam(f, "sys", -1));
+  for (GnssObservation& o : e.obs) {
+    if (o.prn != prn || (sys >= 0 && static_cast<int>(o.sys) != sys)) continue;
+    o.pseudorange_m += delay;
+    o.cn0_dbhz -= drop;
+  }
+}
+
+// Standard normal number from a 64-bit key (splitmix64 + Box-Muller).
+double hashNormal(std::uint64_t key) {
+  auto mix = [](std::uint64_t z) {
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+  };
+  const std::uint64_t a = mix(key * 0x9E3779B97F4A7C15ULL + 1), b = mix(a + 0x632BE59BD9B4E019ULL);
+  const double u1 = (static_cast<double>(a >> 11) + 0.5) / 9007199254740992.0;
+  const double u2 = static_cast<double>(b >> 11) / 9007199254740992.0;
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * M_PI * u2);
+}
+
+void extraNoise(const FaultSpec& f, GnssEpoch& e) {
+  const double s_pr = faultParam(f, "sigma_m", 3.0), s_d = faultParam(f, "dopp_sigma_hz", 0.0);
+  for (GnssObservation& o : e.obs) {
+    const std::uint64_t key = static_cast<std::uint64_t>(e.t_ns) * 131 +
+                              static_cast<std::uint64_t>(o.sys) * 1000 + static_cast<std::uint64_t>(o.prn);
+    o.pseudorange_m += s_pr * hashNormal(2 * key);
+    if (o.doppler_hz != 0.0) o.doppler_hz += s_d * hashNormal(2 * key + 1);
+  }
+}
+
 }  // namespace
 
 bool applyGnssFaults(const std::vector<FaultSpec>& faults, GnssEpoch& epoch) {
   const double t = toSec(epoch.t_ns);
   for (const FaultSpec& f : faults) {
     if (t < f.start_s || t >= f.end_s) continue;
-    if (f.type == "gnss_blockage") return false;
-    if (f.type == "gnss_few_sats") keepStrongest(epoch, countParam(f, 4));
+    if (f.type == "gnss_blockage" || f.type == "gnss_outage") return false;
+    if (f.type == "gnss_few_sats" || f.type == "gnss_few_satellites") keepStrongest(epoch, countParam(f, 4));
     if (f.type == "gnss_nlos") {
       reflectWeakest(epoch, countParam(f, 3), faultParam(f, "bias_m", 30.0),
                      faultParam(f, "cn0_drop_db", 8.0));
     }
+    if (f.type == "gnss_multipath") multipath(f, epoch);
+    if (f.type == "gnss_noise") extraNoise(f, epoch);
   }
   return true;
 }

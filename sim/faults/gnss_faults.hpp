@@ -1,9 +1,16 @@
 // GNSS faults on receiver epochs (applied to the sensor stream, epoch time on the scenario
 // clock inside [start_s, end_s)):
-//   gnss_blockage   no epoch at all (a receiver without fix outputs nothing)
-//   gnss_few_sats   only the `count` (default 4) strongest satellites (C/N0, then PRN) remain
+//   gnss_blockage / gnss_outage   no epoch at all (a receiver without fix outputs nothing)
+//   gnss_few_sats / gnss_few_satellites
+//                   only the `count` (default 4) strongest satellites (C/N0, then PRN) remain
 //   gnss_nlos       the `count` (default 3) weakest satellites arrive by reflection: pseudorange
 //                   + `bias_m` (default 30 m, the extra path), C/N0 - `cn0_drop_db` (default 8)
+//   gnss_multipath  extra delay `delay_m` (default 15 m) and C/N0 - `cn0_drop_db` (default 3)
+//                   on satellite `prn` (of system `sys`: 0 GPS, 1 Galileo, 2 BeiDou; default
+//                   any) or, without `prn`, on the `count` (default 2) weakest
+//   gnss_noise      extra white noise: pseudorange std `sigma_m` (default 3 m), Doppler std
+//                   `dopp_sigma_hz` (default 0); the noise is a hash of (epoch time, satellite)
+//                   so faults stay stateless and deterministic
 #pragma once
 
 #include <vector>
