@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "estimator/backend/keyframe_policy.hpp"
+#include "estimator/gnss/rinex_nav.hpp"
+#include "estimator/gnss_fusion/gnss_fusion.hpp"
 
 namespace gf {
 namespace {
@@ -55,6 +57,13 @@ Estimator::Estimator(const EstimatorOptions& opt, const Calibration& calib)
   ctx_.T_i_o = calib.T_i_o;
   ctx_.g_w = Eigen::Vector3d(0, 0, -calib.gravity);
   ctx_.visual_focal = 1.5 * 600.0 / opt.visual_sigma_px;
+  if (opt.gnss.enable) {
+    const auto& a = opt.gnss.antenna_in_imu_m;
+    gnss_ = std::make_unique<GnssFusion>(opt.gnss, Eigen::Vector3d(a[0], a[1], a[2]));
+    if (!opt.gnss.nav_file.empty())
+      gnss_->setNavigation(std::make_shared<const gnss::NavData>(gnss::readRinexNav(opt.gnss.nav_file)));
+    ctx_.gnss = gnss_.get();
+  }
   motion_opt_.glrt_threshold = opt.zupt_glrt_threshold;
   motion_opt_.wheel_disp_m = opt.zupt_wheel_disp_m;
   motion_opt_.parallax_px = opt.zupt_parallax_px;
@@ -69,6 +78,7 @@ void Estimator::feed(const Measurement& m) {
   if (const auto* s = std::get_if<ImuSample>(&m)) feedImu(*s);
   else if (const auto* w = std::get_if<WheelSample>(&m)) feedWheel(*w);
   else if (const auto* f = std::get_if<RgbdFrame>(&m)) feedFrame(*f);
+  else if (const auto* g = std::get_if<GnssEpoch>(&m); g && gnss_) gnss_->addEpoch(*g);
 }
 
 void Estimator::feedImu(const ImuSample& s) {
@@ -285,6 +295,19 @@ std::vector<std::pair<TimeNs, Pose>> Estimator::trajectory() const {
   if (initialized_)
     for (std::size_t k = 0; k < window_.size(); ++k) all[window_[k].t_ns] = bodyPose(window_[k]);
   return {all.begin(), all.end()};
+}
+
+void Estimator::setGnssNavigation(std::shared_ptr<const gnss::NavData> nav) {
+  if (gnss_) gnss_->setNavigation(std::move(nav));
+}
+
+void Estimator::setGnssAntenna(const Eigen::Vector3d& p_i_a_m) {
+  if (gnss_) gnss_->setLever(p_i_a_m);
+}
+
+std::vector<std::pair<TimeNs, Pose>> Estimator::trajectoryEnu(const Eigen::Vector3d& origin_ecef_m) const {
+  if (!gnss_) return {};
+  return gnss_->toEnu(trajectory(), origin_ecef_m);
 }
 
 std::vector<Event> Estimator::drainEvents() {

@@ -30,6 +30,11 @@
 
 namespace gf {
 
+class GnssFusion;  // estimator/gnss_fusion/gnss_fusion.hpp
+namespace gnss {
+struct NavData;
+}
+
 class Estimator {
  public:
   struct FrameTiming {
@@ -57,6 +62,15 @@ class Estimator {
   void feedFeatures(const FrameFeatures& ff);
 
   bool initialized() const { return initialized_; }
+  /// GNSS fusion (options.gnss.enable): broadcast ephemerides for the satellite models
+  /// (replaces the file options.gnss.nav_file), and the antenna position in the IMU frame, m.
+  void setGnssNavigation(std::shared_ptr<const gnss::NavData> nav);
+  void setGnssAntenna(const Eigen::Vector3d& p_i_a_m);
+  /// trajectory() mapped to ENU about origin_ecef_m (ECEF, m) through the GNSS anchor and
+  /// yaw (T_enu_b): frames since the GNSS global initialization only; empty without GNSS.
+  std::vector<std::pair<TimeNs, Pose>> trajectoryEnu(const Eigen::Vector3d& origin_ecef_m) const;
+  /// The GNSS fusion; null when options.gnss.enable is false.
+  const GnssFusion* gnssFusion() const { return gnss_.get(); }
   /// T_w_b per processed image since initialization: the value when the frame left the
   /// window, or the current value for frames still in it. Sorted by time.
   std::vector<std::pair<TimeNs, Pose>> trajectory() const;
@@ -145,6 +159,7 @@ class Estimator {
   std::vector<Event> events_;
   std::vector<FrameTiming> timings_;
   double build_ms_ = 0, marg_ms_ = 0;  // of the frame being processed
+  std::unique_ptr<GnssFusion> gnss_;   // tightly-coupled GNSS (null when off)
 };
 
 }  // namespace gf

@@ -82,6 +82,11 @@ EstimatorOptions parseEstimatorOptions(const YAML::Node& root, const std::string
     loadTrackerOptions(t, o.tracker);
     t.finish();
   }
+  if (m.has("gnss")) {
+    StrictMap g = m.child("gnss");
+    loadGnssFusionOptions(g, o.gnss);
+    g.finish();
+  }
   m.finish();
   try {
     validate(o);
@@ -104,6 +109,7 @@ nlohmann::json toJson(const EstimatorOptions& o) {
   GF_ESTIMATOR_OPTION_MEMBERS(GF_PUT)
 #undef GF_PUT
   j["tracker"] = trackerJson(o.tracker);
+  j["gnss"] = toJson(o.gnss);
   return j;
 }
 

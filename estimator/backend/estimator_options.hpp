@@ -10,6 +10,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "estimator/frontend/tracker_options.hpp"
+#include "estimator/gnss_fusion/gnss_fusion_options.hpp"
 
 namespace gf {
 
@@ -93,6 +94,8 @@ struct EstimatorOptions {
   double init_wheel_min_dist_m = 0.05; // wheel distance over the window needed, m
   // --- front-end ---
   TrackerOptions tracker;
+  // --- GNSS fusion (estimator/gnss_fusion), YAML map `gnss` ---
+  GnssFusionOptions gnss;
 };
 
 /// Load options from YAML (strict: unknown keys, wrong types are InputErrors naming

@@ -7,6 +7,7 @@
 
 #include "estimator/backend/estimator.hpp"
 #include "estimator/backend/marginalizer.hpp"
+#include "estimator/gnss_fusion/gnss_fusion.hpp"
 #include "estimator/init/stationary_init.hpp"
 #include "estimator/init/visual_init.hpp"
 
@@ -116,6 +117,10 @@ double Estimator::optimize() {
   buildProblem(problem, ctx_, window_, fm_, last_landmarks_, prior_);
   build_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const SolveSummary s = solveProblem(problem, opt_);
+  if (gnss_) {
+    gnss_->afterSolve(window_);
+    for (auto& e : gnss_->drainEvents()) events_.push_back(std::move(e));
+  }
   emit(window_.back().t_ns, "solver",
        {{"iterations", s.iterations}, {"ms", s.ms}, {"cost", s.final_cost},
         {"initial_cost", s.initial_cost}, {"landmarks", last_landmarks_.size()}});

@@ -5,6 +5,7 @@
 #include <ceres/loss_function.h>
 
 #include "estimator/backend/landmark_schur.hpp"
+#include "estimator/gnss_fusion/gnss_fusion.hpp"
 
 namespace gf {
 namespace {
@@ -95,6 +96,8 @@ std::shared_ptr<MarginalizationInfo> marginalizeOldest(
   } else {
     addLandmarks(*info, own, c, w, fm, landmark_ids);
   }
+  GnssFusion::MargTerms gnss_terms;  // must outlive marginalize()
+  if (c.gnss) c.gnss->addMarginalization(*info, w, gnss_terms);
   try {
     info->marginalize();
   } catch (const std::runtime_error&) {

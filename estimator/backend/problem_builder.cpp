@@ -13,6 +13,7 @@
 #include "estimator/factors/planar_factor.hpp"
 #include "estimator/factors/reprojection_factor.hpp"
 #include "estimator/factors/wheel_factor.hpp"
+#include "estimator/gnss_fusion/gnss_fusion.hpp"
 
 namespace gf {
 namespace {
@@ -134,6 +135,7 @@ void buildProblem(ceres::Problem& problem, const FactorContext& c, Window& w, Fe
     if (l.depth_fixed && problem.HasParameterBlock(l.inv_depth))
       problem.SetParameterBlockConstant(l.inv_depth);
   }
+  if (c.gnss) c.gnss->addFactors(problem, w);
 }
 
 SolveSummary solveProblem(ceres::Problem& problem, const EstimatorOptions& opt) {

@@ -14,6 +14,8 @@
 
 namespace gf {
 
+class GnssFusion;  // estimator/gnss_fusion/gnss_fusion.hpp
+
 /// Everything the factors need besides the state.
 struct FactorContext {
   const EstimatorOptions* opt = nullptr;
@@ -21,6 +23,7 @@ struct FactorContext {
   Pose T_i_o;                                 // wheel frame in IMU frame
   Eigen::Vector3d g_w = Eigen::Vector3d(0, 0, -9.81);  // gravity acceleration, m/s^2
   double visual_focal = 600.0;                // factor focal giving sqrt_info = 1/sigma
+  GnssFusion* gnss = nullptr;                 // GNSS factors (null: GNSS fusion off)
 };
 
 /// Landmarks that enter the problem: initialised, >= min_obs observations, at most `max`

@@ -1,0 +1,58 @@
+// Options of the tightly-coupled GNSS fusion (GVINS-style pseudorange + Doppler factors in the
+// sliding window, global initialization, satellite screening, low-speed gating). Nested map
+// `gnss:` of the estimator YAML; keys = member names, all optional. Off by default so that
+// the estimator without GNSS behaves exactly as before.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace gf {
+
+class StrictMap;
+
+struct GnssFusionOptions {
+  bool enable = false;                  // use GnssEpoch measurements at all
+  std::string nav_file;                 // RINEX nav file (absolute, or relative to the working
+                                        // directory); "" = set by Estimator::setGnssNavigation
+  std::vector<double> antenna_in_imu_m = {0, 0, 0};  // antenna position in the IMU frame, m
+  // --- screening (each with a switch) ---
+  bool use_elevation_mask = true;
+  double elevation_mask_deg = 30.0;     // deg (paper: 30)
+  bool use_std_check = true;
+  double max_pr_std_m = 2.0;            // receiver-reported pseudorange std above -> reject, m
+  double max_dopp_std_hz = 2.0;         // receiver-reported Doppler std above -> reject, Hz
+  bool use_track_check = true;
+  int min_track_count = 5;              // tracked epochs (lock count) below -> reject
+  bool use_cn0_check = true;
+  double min_cn0_dbhz = 25.0;           // C/N0 below -> reject, dB-Hz
+  bool use_residual_check = true;       // RAIM-like test against the current estimate
+  double residual_max_m = 8.0;          // |pseudorange residual - robust clock| above -> NLOS, m
+  double residual_sigmas = 5.0;         // ... or above this many modelled stds (the larger)
+  // --- gating ---
+  bool use_lowspeed_gate = true;
+  double lowspeed_mps = 0.3;            // mean horizontal window speed below -> no factors, m/s
+  double degraded_after_s = 1.5;        // no usable satellite for this long -> gnss_degraded, s
+  // --- weights ---
+  double pr_sigma_m = 1.0;              // zenith code std, m: sigma^2 = pr_std^2 + (s/sin el)^2
+  double dopp_sigma_mps = 0.1;          // zenith range-rate std, m/s (same elevation model)
+  double huber_pr = 1.0;                // Huber loss on whitened pseudorange residuals
+  double clock_bias_rw_m = 0.5;         // bias-drift consistency std, m/sqrt(s)
+  double clock_drift_rw_mps = 0.1;      // drift smoothness std, m/s/sqrt(s)
+  double anchor_prior_m = 0.3;          // prior on the anchor from the previous solve, m
+  double yaw_prior_rad = 0.01;          // prior on the yaw from the previous solve, rad
+  bool use_doppler = true;              // Doppler factors
+  // --- global initialization ---
+  int init_min_epochs = 8;              // epochs with a local state and an SPP fix
+  double init_span_s = 15.0;            // epochs of the last this many seconds are used, s
+  double init_min_distance_m = 3.0;     // local travel over those epochs, m
+  double reinit_outage_s = 30.0;        // no GNSS factors this long -> re-run the init, s
+};
+
+/// Read the `gnss` map (strict, range-checked). Does not call m.finish().
+void loadGnssFusionOptions(StrictMap& m, GnssFusionOptions& o);
+nlohmann::json toJson(const GnssFusionOptions& o);
+
+}  // namespace gf

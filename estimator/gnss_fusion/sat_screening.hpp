@@ -1,0 +1,65 @@
+// Per-epoch satellite models and screening for the GNSS fusion: every observation of an epoch
+// is modelled at a receiver position (satellite at transmission, Earth rotation, satellite
+// clock, Klobuchar, Saastamoinen, weights from elevation and the reported std) and screened
+// (elevation mask, reported std, track count, C/N0; each with a switch), then optionally tested
+// against the current estimate (RAIM-like residual test for NLOS / multipath).
+#pragma once
+
+#include <map>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "estimator/gnss/ephemeris.hpp"
+#include "estimator/gnss_fusion/gnss_fusion_options.hpp"
+#include "estimator/types/measurements.hpp"
+
+namespace gf::gnss_fusion {
+
+enum class Reject { None, NoEphemeris, Elevation, Std, Track, Cn0, Residual };
+const char* rejectName(Reject r);
+
+/// Clock group of a constellation (QZSS shares GPS's receiver clock), as an index 0..3.
+int clockGroup(GnssSystem s);
+constexpr int kClockGroups = 4;  // GPS(+QZSS), Galileo, BeiDou, GLONASS
+
+struct SatMeas {
+  GnssSystem sys = GnssSystem::GPS;
+  int prn = 0;
+  double pr_m = 0;                 // measured pseudorange, m
+  bool has_doppler = false;
+  double rr_mps = 0;               // observed range rate = -wavelength * doppler, m/s
+  Eigen::Vector3d sat_pos = Eigen::Vector3d::Zero();  // ECEF of reception, m
+  Eigen::Vector3d sat_vel = Eigen::Vector3d::Zero();  // ECEF of reception, m/s
+  Eigen::Vector3d los = Eigen::Vector3d::Zero();      // unit, receiver -> satellite
+  double corr_m = 0;               // -c*dts + iono + tropo, m
+  double sat_drift_mps = 0;        // c * satellite clock drift, m/s
+  double el_rad = 0, az_rad = 0;
+  double sigma_pr_m = 1, sigma_rr_mps = 0.1;
+  double residual_m = 0;           // pr - model at the test position/clock (residual test), m
+  Reject reject = Reject::None;
+  bool usable() const { return reject == Reject::None; }
+};
+
+struct PreparedEpoch {
+  TimeNs t_ns = 0;
+  double gps_time_s = 0;
+  std::vector<SatMeas> sats;
+  int usable() const;
+};
+
+/// Models and screens every observation at receiver position rx_ecef (m).
+PreparedEpoch prepareEpoch(const GnssEpoch& e, const gnss::NavData& nav, const Eigen::Vector3d& rx_ecef,
+                           const GnssFusionOptions& o);
+
+/// Range of a satellite from rx plus the receiver-independent terms (no receiver clock), m.
+double modelRange(const SatMeas& s, const Eigen::Vector3d& rx_ecef);
+
+/// RAIM-like residual test of the usable satellites at rx_ecef: per clock group the receiver
+/// clock is the median residual (>= 3 satellites) or `clock_pred` (when given); satellites with
+/// |residual - clock| > max(residual_max_m, residual_sigmas * sigma) are rejected (Residual).
+/// Returns how many were rejected.
+int residualTest(PreparedEpoch& p, const Eigen::Vector3d& rx_ecef,
+                 const std::map<int, double>* clock_pred, const GnssFusionOptions& o);
+
+}  // namespace gf::gnss_fusion

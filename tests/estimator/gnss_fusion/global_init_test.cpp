@@ -1,0 +1,147 @@
+// GNSS global initialization, screening and few-satellite constraints on synthetic epochs
+// generated from the real ELKO broadcast ephemeris.
+#include <ceres/ceres.h>
+#include <gtest/gtest.h>
+
+#include "estimator/gnss/spp.hpp"
+#include "estimator/gnss_fusion/global_init.hpp"
+#include "tests/estimator/factors/factor_test_utils.hpp"
+#include "tests/estimator/gnss_fusion/synthetic_gnss.hpp"
+
+namespace gf::gnss_fusion {
+namespace {
+
+using namespace gf::gnss_fusion::test;
+
+class GnssInitTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string path = gnss::test::assetGnssFile("ELKO00USA_R_20182100000_01D_MN.rnx");
+    GF_REQUIRE_FILE(path);
+    nav_ = gnss::readRinexNav(path);
+    t0_ = navMidTime(nav_);
+    drive_.ref = enuReferenceAt(gnss::geodeticToEcef({40.8324 * M_PI / 180, -115.7631 * M_PI / 180, 1600.0}));
+  }
+  // Samples of a 12 s straight drive at 1 Hz, screened at each epoch's SPP fix.
+  std::vector<InitSample> samples(std::mt19937_64* rng) const {
+    std::vector<InitSample> out;
+    GnssFusionOptions o;
+    for (int k = 0; k < 12; ++k) {
+      RxTruth t;
+      t.pos_ecef = drive_.ecef(drive_.pw(k));
+      t.vel_ecef = drive_.velEcef();
+      t.drift_mps = 0.3 + 0.01 * k;
+      const GnssEpoch ep = makeEpoch(nav_, t0_ + k, toNs(k), t, rng);
+      const gnss::SppResult spp = gnss::solveSpp(ep, nav_);
+      EXPECT_TRUE(spp.valid);
+      InitSample s;
+      s.epoch = prepareEpoch(ep, nav_, spp.pos_ecef_m, o);
+      s.spp_ecef = spp.pos_ecef_m;
+      s.p_w = drive_.pw(k);
+      s.v_w = drive_.vel_w;
+      out.push_back(s);
+    }
+    return out;
+  }
+  gnss::NavData nav_;
+  double t0_ = 0;
+  Drive drive_;
+};
+
+TEST_F(GnssInitTest, RecoversAnchorYawAndDriftNoiseFree) {
+  const auto s = samples(nullptr);
+  ASSERT_GE(s.front().epoch.usable(), 5);
+  const GlobalInitResult r = globalInit(s);
+  ASSERT_TRUE(r.ok) << r.status;
+  EXPECT_NEAR(r.yaw_scale, 1.0, 0.01);
+  const Eigen::Vector3d anchor_ecef = r.ref.ref_ecef + r.ref.R_ecef_enu * r.anchor_enu;
+  const Eigen::Vector3d truth = drive_.ecef(Eigen::Vector3d::Zero());
+  EXPECT_LT((anchor_ecef - truth).norm(), 0.05);
+  // Yaw is relative to the ENU of r.ref (a few metres from drive_.ref: same to ~1e-6 rad).
+  EXPECT_NEAR(r.yaw_rad, drive_.yaw, 1e-3);
+  EXPECT_NEAR(r.drift_mps.front(), 0.3, 0.01);
+  EXPECT_NEAR(r.clock_m.front().at(0), 1500.0, 0.1);
+  EXPECT_LT(r.pr_rms_m, 0.05);
+}
+
+TEST_F(GnssInitTest, RecoversWithNoise) {
+  std::mt19937_64 rng(42);
+  const GlobalInitResult r = globalInit(samples(&rng));
+  ASSERT_TRUE(r.ok) << r.status;
+  const Eigen::Vector3d anchor_ecef = r.ref.ref_ecef + r.ref.R_ecef_enu * r.anchor_enu;
+  EXPECT_LT((anchor_ecef - drive_.ecef(Eigen::Vector3d::Zero())).norm(), 1.0);
+  EXPECT_NEAR(r.yaw_rad, drive_.yaw, 0.05);
+}
+
+TEST_F(GnssInitTest, StandingStillYawIsNotObservable) {
+  drive_.vel_w.setZero();
+  const GlobalInitResult r = globalInit(samples(nullptr));
+  EXPECT_FALSE(r.ok);
+}
+
+TEST_F(GnssInitTest, ResidualTestRejectsNlosSatellite) {
+  RxTruth t;
+  t.pos_ecef = drive_.ecef(Eigen::Vector3d::Zero());
+  t.vel_ecef.setZero();
+  GnssEpoch ep = makeEpoch(nav_, t0_, 0, t);
+  GnssFusionOptions o;
+  PreparedEpoch p0 = prepareEpoch(ep, nav_, t.pos_ecef, o);
+  int victim = -1;
+  for (std::size_t k = 0; k < p0.sats.size(); ++k)
+    if (p0.sats[k].usable() && p0.sats[k].sys == GnssSystem::GPS) victim = static_cast<int>(k);
+  ASSERT_GE(victim, 0);
+  ep.obs[static_cast<std::size_t>(victim)].pseudorange_m += 25.0;  // NLOS extra delay
+  PreparedEpoch p = prepareEpoch(ep, nav_, t.pos_ecef, o);
+  const int before = p.usable();
+  EXPECT_EQ(residualTest(p, t.pos_ecef, nullptr, o), 1);
+  EXPECT_EQ(p.sats[static_cast<std::size_t>(victim)].reject, Reject::Residual);
+  EXPECT_EQ(p.usable(), before - 1);
+  // Screening: the elevation mask and the C/N0 threshold reject as configured.
+  for (const auto& s : p.sats)
+    if (s.el_rad < 30.0 * M_PI / 180.0 && s.reject != Reject::NoEphemeris) {
+      EXPECT_EQ(s.reject, Reject::Elevation);
+    }
+  GnssEpoch weak = ep;
+  for (auto& obs : weak.obs) obs.cn0_dbhz = 20;
+  EXPECT_EQ(prepareEpoch(weak, nav_, t.pos_ecef, o).usable(), 0);
+  o.use_cn0_check = false;
+  EXPECT_GT(prepareEpoch(weak, nav_, t.pos_ecef, o).usable(), 0);
+}
+
+TEST_F(GnssInitTest, ThreeSatellitesStillConstrainTheAnchor) {
+  // Local poses known, yaw and clock known: 3 satellites over 3 epochs fix the anchor.
+  GnssFusionOptions o;
+  std::vector<PreparedEpoch> eps;
+  for (int k = 0; k < 3; ++k) {
+    RxTruth t;
+    t.pos_ecef = drive_.ecef(drive_.pw(k));
+    t.vel_ecef = drive_.velEcef();
+    PreparedEpoch p = prepareEpoch(makeEpoch(nav_, t0_ + k, toNs(k), t), nav_, t.pos_ecef, o);
+    int kept = 0;
+    for (auto& s : p.sats)
+      if (s.usable() && (s.sys != GnssSystem::GPS || ++kept > 3)) s.reject = Reject::Cn0;
+    ASSERT_EQ(p.usable(), 3);
+    eps.push_back(p);
+  }
+  double anchor[3] = {drive_.anchor.x() + 4.0, drive_.anchor.y() - 3.0, drive_.anchor.z() + 2.0};
+  double yaw[1] = {drive_.yaw}, clk[1] = {1500.0}, clk2[1] = {1500.0};
+  std::vector<::gf::test::PoseBlock> poses;
+  for (int k = 0; k < 4; ++k) poses.emplace_back(drive_.pw(k), Eigen::Quaterniond::Identity());
+  ceres::Problem problem;
+  for (int k = 0; k < 3; ++k)
+    for (const auto& s : eps[static_cast<std::size_t>(k)].sats)
+      if (s.usable())
+        problem.AddResidualBlock(PseudorangeFactor::create(PseudorangeFactor(s.pr_m, s.sat_pos, s.corr_m, 1.0, 0.0, Eigen::Vector3d::Zero(), drive_.ref)),
+                                 nullptr, poses[static_cast<std::size_t>(k)].x, poses[static_cast<std::size_t>(k) + 1].x, clk, clk2, anchor, yaw);
+  for (auto& p : poses) problem.SetParameterBlockConstant(p.x);
+  problem.SetParameterBlockConstant(yaw);
+  problem.SetParameterBlockConstant(clk);
+  problem.SetParameterBlockConstant(clk2);
+  ceres::Solver::Options so;
+  ceres::Solver::Summary sum;
+  ceres::Solve(so, &problem, &sum);
+  EXPECT_LT((Eigen::Vector3d(anchor[0], anchor[1], anchor[2]) - drive_.anchor).norm(), 0.05);
+}
+
+}  // namespace
+}  // namespace gf::gnss_fusion
