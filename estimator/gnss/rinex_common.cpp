@@ -1,5 +1,7 @@
 #include "estimator/gnss/rinex_common.hpp"
 
+#include <climits>
+#include <cmath>
 #include <cstdlib>
 
 namespace gf::gnss {
@@ -46,6 +48,9 @@ double parseDouble(const LineReader& r, const std::string& line, std::size_t pos
   if (end == begin || (end && *end != '\0'))
     r.fail("malformed number '" + f + "' in columns " + std::to_string(pos + 1) + "-" +
            std::to_string(pos + len));
+  if (!std::isfinite(v))
+    r.fail("expected a finite number, got '" + f + "' in columns " + std::to_string(pos + 1) + "-" +
+           std::to_string(pos + len));
   return v;
 }
 
@@ -59,6 +64,9 @@ int parseInt(const LineReader& r, const std::string& line, std::size_t pos, std:
   while (end && *end == ' ') ++end;
   if (end == begin || (end && *end != '\0'))
     r.fail("malformed integer '" + f + "' in columns " + std::to_string(pos + 1) + "-" +
+           std::to_string(pos + len));
+  if (v < INT_MIN || v > INT_MAX)
+    r.fail("integer '" + f + "' out of range in columns " + std::to_string(pos + 1) + "-" +
            std::to_string(pos + len));
   return static_cast<int>(v);
 }

@@ -57,6 +57,8 @@ NavHeader readHeader(LineReader& r, NavData& nav) {
   return h;
 }
 
+constexpr double kMaxOrbitValue = 1e9;  // bound on every broadcast-orbit field
+
 int continuationLines(char sys, double version) {
   if (sys == 'R') return version >= 3.05 ? 4 : 3;
   if (sys == 'S') return 3;
@@ -81,15 +83,24 @@ bool readRecord(LineReader& r, const std::string& line, const NavHeader& h, RawR
   }
   if (std::string("GECRJSI").find(rec.sys) == std::string::npos)
     r.fail(std::string("unknown satellite system '") + rec.sys + "'");
-  if (rec.prn <= 0 || rec.epoch.month < 1 || rec.epoch.month > 12 || rec.epoch.day < 1 ||
-      rec.epoch.day > 31 || rec.epoch.hour > 23 || rec.epoch.minute > 59)
-    r.fail("malformed record epoch / PRN");
+  const CalendarTime& t = rec.epoch;
+  if (rec.prn <= 0 || t.year < 1980 || t.year > 2200 || t.month < 1 || t.month > 12 ||
+      t.day < 1 || t.day > 31 || t.hour < 0 || t.hour > 23 || t.minute < 0 || t.minute > 59 ||
+      !(t.second >= 0 && t.second < 61))
+    r.fail("malformed record epoch / PRN (expected PRN > 0, year 1980-2200, month 1-12, "
+           "day 1-31, hh 0-23, mm 0-59, ss 0-60)");
   for (int i = 0; i < 3; ++i) rec.clock[i] = parseDouble(r, line, data0 + 19 * i, 19);
   const int n = continuationLines(rec.sys, h.version);
   for (int k = 0; k < n; ++k) {
     const std::string c = r.require("broadcast orbit line");
     if (!blankField(c, 0, cont0)) r.fail("expected a broadcast orbit continuation line");
-    for (int i = 0; i < 4; ++i) rec.orbit.push_back(parseDouble(r, c, cont0 + 19 * i, 19));
+    for (int i = 0; i < 4; ++i) {
+      rec.orbit.push_back(parseDouble(r, c, cont0 + 19 * i, 19));
+      // No broadcast value is near 1e9 (weeks, IODs, seconds of week, km); some become ints.
+      if (std::abs(rec.orbit.back()) > kMaxOrbitValue)
+        r.fail("broadcast orbit value " + field(c, cont0 + 19 * i, 19) +
+               " out of range (expected |value| <= 1e9)");
+    }
   }
   return rec.sys != 'S' && rec.sys != 'I';
 }

@@ -110,9 +110,12 @@ EpochLine readEpochLine(LineReader& r, const std::string& line, bool v3) {
     e.flag = parseInt(r, line, 28, 1);
     e.n_sat = parseInt(r, line, 29, 3);
   }
-  if (e.t.month < 1 || e.t.month > 12 || e.t.day < 1 || e.t.day > 31 || e.t.hour > 23 ||
-      e.t.minute > 59 || e.t.second < 0 || e.t.second >= 61 || e.n_sat < 0)
-    r.fail("malformed epoch line");
+  // Years 1980-2200: GNSS time starts in 1980 and t_ns (int64 ns) overflows after 2272.
+  if (e.t.year < 1980 || e.t.year > 2200 || e.t.month < 1 || e.t.month > 12 || e.t.day < 1 ||
+      e.t.day > 31 || e.t.hour < 0 || e.t.hour > 23 || e.t.minute < 0 || e.t.minute > 59 ||
+      !(e.t.second >= 0 && e.t.second < 61) || e.n_sat < 0)
+    r.fail("malformed epoch line (expected year 1980-2200, month 1-12, day 1-31, hh 0-23, "
+           "mm 0-59, ss 0-60, satellites >= 0)");
   if (!v3 && e.flag <= 1) {
     std::string l = line;
     for (int i = 0; i < e.n_sat; ++i) {

@@ -45,7 +45,14 @@ Calibration loadCalibration(const std::string& path) {
   if (cam.has("coefficients")) {
     const YAML::Node d = cam.raw("coefficients");
     if (!d.IsSequence()) cam.fail(d, "key 'camera.coefficients': expected a list of numbers");
-    for (const auto& v : d) c.cam.dist.push_back(v.as<double>());
+    for (const auto& v : d) {
+      if (!v.IsScalar()) cam.fail(v, "key 'camera.coefficients': expected a list of numbers");
+      try {
+        c.cam.dist.push_back(v.as<double>());
+      } catch (const YAML::Exception&) {
+        cam.fail(v, "key 'camera.coefficients': expected a number, got '" + v.Scalar() + "'");
+      }
+    }
   }
   cam.get("depth_min_m", c.cam.depth_min_m);
   cam.get("depth_max_m", c.cam.depth_max_m);
