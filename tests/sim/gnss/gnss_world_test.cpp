@@ -76,6 +76,27 @@ TEST(CampusWorld, RoofBlocksCrownsGiveNlosLawnIsOpen) {
   EXPECT_EQ(rays.cast(m.get(), d.get(), {60, 0, 0.5}, low_east).path, SignalPath::Blocked);
 }
 
+// Cost of the sky test: rays over the upper hemisphere from under the tree avenue (worst
+// case: crowns crossed). Printed, not checked (machine dependent).
+TEST(CampusWorld, RayCastingCostPerEpoch) {
+  ModelPtr m = loadScene(gnssAsset("worlds/campus.xml"), gnssAsset("robot/robot.xml"));
+  DataPtr d(mj_makeData(m.get()));
+  mj_forward(m.get(), d.get());
+  SkyRayCaster rays(m.get(), mj_name2id(m.get(), mjOBJ_BODY, "base"), GnssSimConfig().nlos_prefixes);
+  int nlos = 0, n = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int el = 10; el < 90; el += 10)
+    for (int az = 0; az < 360; az += 15, ++n) {
+      const double e = el * M_PI / 180, a = az * M_PI / 180;
+      const Eigen::Vector3d dir(std::cos(e) * std::sin(a), std::cos(e) * std::cos(a), std::sin(e));
+      nlos += rays.cast(m.get(), d.get(), {20, -20, 0.53}, dir).path == SignalPath::NLOS;
+    }
+  const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() / n;
+  std::printf("ray casting (campus, %d geoms): %.1f us per satellite ray under the crowns, "
+              "%.0f us per epoch of 20 satellites; %d of %d rays NLOS\n", m->ngeom, us, 20 * us, nlos, n);
+  EXPECT_GT(nlos, n / 3);
+}
+
 TEST(SimulatedGnss, EpochsAtOneHzWithTruthAndNoSignalIndoors) {
   Simulator open(campusConfig(4.0, 20, 15));
   const std::vector<GnssEpoch> e = gnssOf(open);
