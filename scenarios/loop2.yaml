@@ -1,0 +1,30 @@
+# Loop2 (paper): a loop on a slippery carpet; the wheels slip on turns and hard acceleration.
+name: loop2
+description: >
+  Carpet loop hall: one lap (38 m) of the carpeted aisle (friction 0.15) at 0.9 m/s with hard
+  acceleration (1.5 m/s^2) and turns on the spot at the corners, where the wheels spin on the
+  carpet. Wheel-anomaly detection must drop the slipping intervals (quick run: 29
+  wheel_anomaly events). No detection check yet: the slip is physical, not a fault window;
+  grading it needs the per-wheel truth (labels.csv wheel_invalid) as a detection truth.
+world: carpet_loop
+duration: 65
+seed: 15
+robot: {x: 0, y: 0, yaw_deg: 0}
+route:
+  max_accel: 1.5
+  waypoints:
+    - {x: 11.0, y: 0.0, speed: 0.9}
+    - {x: 11.0, y: 7.0, speed: 0.9}
+    - {x: -1.0, y: 7.0, speed: 0.9}
+    - {x: -1.0, y: 0.0, speed: 0.9}
+    - {x: 1.0, y: 0.0, speed: 0.9, stop: 2}
+sensors:
+  camera: {width: 640, height: 480, rate_hz: 15}
+estimator:
+  baselines: [wheel_odometry, no_anomaly_detection]
+checks:
+  accuracy: {ate_rmse_max: 2.28, align: se3}
+  baselines: {must_beat: [wheel_odometry]}
+quick:
+  duration: 25
+  sensors: {camera: {width: 320, height: 240}}

@@ -1,0 +1,24 @@
+# Slope1 (paper): up a ramp and down again.
+name: slope1
+description: >
+  Slope hall: 12 deg ramp up (rise 1.06 m), 4 m plateau, 12 deg ramp down, flat floor, driven
+  straight along x at 0.5 m/s. The planar-motion assumption breaks on the ramps; gravity
+  changes direction in the body frame.
+world: slope
+duration: 48
+seed: 14
+robot: {x: 0, y: 0, yaw_deg: 0}
+route:
+  waypoints:
+    - {x: 22.0, y: 0.0, speed: 0.5, stop: 2}
+sensors:
+  camera: {width: 640, height: 480, rate_hz: 15}
+estimator:
+  baselines: [wheel_odometry, eskf]
+checks:
+  accuracy: {ate_rmse_max: 0.64, align: se3}
+  baselines: {must_beat: [wheel_odometry]}
+quick:
+  duration: 30
+  route: {waypoints: [{x: 16.0, y: 0.0, speed: 0.6}]}
+  sensors: {camera: {width: 320, height: 240}}

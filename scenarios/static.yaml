@@ -1,0 +1,29 @@
+# Static (paper): suspended robot with its wheels driven; odometry says it moves.
+name: static
+description: >
+  Office. The chassis is held off the ground (suspension) for the whole run while the wheels
+  are driven at 0.5 m/s from t = 0.3 s: wheel odometry reports ~0.5 m/s, the body is still.
+  The wheel-anomaly detection must flag (almost) every frame and the estimate must stay put
+  (paper: 0.01 m with detection, 2.35 m without).
+world: office
+duration: 30
+seed: 17
+robot: {x: 0, y: 0, yaw_deg: 0}
+route:
+  commands:
+    - {start: 0, end: 0.3, v: 0.0, omega: 0.0}
+    - {start: 0.3, end: 30, v: 0.5, omega: 0.0}
+faults:
+  - {type: suspension, start: 0, end: 30}
+estimator:
+  baselines: [wheel_odometry, no_anomaly_detection]
+checks:
+  accuracy: {ate_rmse_max: 0.01, align: se3}
+  baselines: {must_beat: [wheel_odometry]}
+  detections:
+    - {truth: suspension, event: wheel_anomaly, recall_min: 0.9}
+quick:
+  duration: 10
+  route: {commands: [{start: 0, end: 0.3, v: 0.0, omega: 0.0}, {start: 0.3, end: 10, v: 0.5, omega: 0.0}]}
+  faults: [{type: suspension, start: 0, end: 10}]
+  sensors: {camera: {width: 320, height: 240}}
