@@ -28,7 +28,8 @@ uint32_t compressionOf(const std::string& name) {
 }
 
 // Streams every measurement of the dataset into the bag in stream order.
-void writeMeasurements(DatasetReader& reader, rosbag::Bag& bag, const ExportOptions& o, ExportStats& st) {
+void writeMeasurements(DatasetReader& reader, rosbag::Bag& bag, const ExportOptions& o, ExportStats& st,
+                       GnssExportInfo& gnss) {
   const Calibration& c = reader.calibration();
   Measurement m;
   while (reader.next(m)) {
@@ -46,8 +47,9 @@ void writeMeasurements(DatasetReader& reader, rosbag::Bag& bag, const ExportOpti
       bag.write(o.topics.rgb, bagTime(rgb.header.stamp), rgb);
       bag.write(o.topics.depth, bagTime(depth.header.stamp), depth);
       ++st.frames;
+    } else if (const auto* g = std::get_if<GnssEpoch>(&m)) {
+      writeGnssEpoch(*g, bag, o.topics, gnss);
     }
-    // GNSS epochs of the stream come from gnss/obs.rnx (writeGnssTopics), with their ephemerides.
   }
 }
 
@@ -95,9 +97,9 @@ ExportStats exportDatasetToBag(const std::string& dataset_dir, const std::string
     rosbag::Bag bag;
     bag.open(tmp, rosbag::bagmode::Write);
     bag.setCompression(static_cast<rosbag::CompressionType>(compression));
-    writeMeasurements(reader, bag, opts, st);
+    writeDatasetGnssNav(dataset_dir, bag, opts.topics, gnss);
+    writeMeasurements(reader, bag, opts, st, gnss);
     writeTruth(reader, bag, opts, st);
-    gnss = writeGnssTopics(dataset_dir, reader.manifest(), bag, opts.topics);
     st.gnss_meas = gnss.meas;
     st.gnss_ephem = gnss.ephem;
     st.gnss_glo_ephem = gnss.glo_ephem;

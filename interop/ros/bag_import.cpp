@@ -9,6 +9,7 @@
 
 #include "interop/ros/bag_detail.hpp"
 #include "interop/ros/bag_frames.hpp"
+#include "interop/ros/bag_gnss_import.hpp"
 #include "interop/ros/ros_convert.hpp"
 
 namespace gf::ros_interop {
@@ -21,9 +22,11 @@ struct BagReader::Impl {
   std::vector<ImuSample> imu;
   std::vector<WheelSample> wheel;
   std::vector<StampedPose> truth;
+  std::vector<GnssEpoch> gnss;
+  gnss::NavData nav;
   std::unique_ptr<detail::FrameStream> frames;
   std::optional<RgbdFrame> next_frame;  // decoded, not yet delivered
-  std::size_t i_imu = 0, i_wheel = 0, delivered_frames = 0;
+  std::size_t i_imu = 0, i_wheel = 0, i_gnss = 0, delivered_frames = 0;
   TimeNs origin = 0;
 
   void open(const std::string& path);
@@ -50,6 +53,8 @@ void BagReader::Impl::readSmallTopics() {
   detail::forEachMessage<nav_msgs::Odometry>(bag, name, t.odom, [&](const nav_msgs::Odometry& m) {
     wheel.push_back(fromOdomMsg(m));
   });
+  gnss = detail::readGnssEpochs(bag, name, t);
+  nav = detail::readGnssNav(bag, name, t);
   if (!opts.require_ground_truth && detail::topicType(bag, name, t.ground_truth).empty()) return;
   detail::requireTopic(bag, name, t.ground_truth, {"geometry_msgs/PoseStamped"});
   detail::forEachMessage<geometry_msgs::PoseStamped>(bag, name, t.ground_truth,
@@ -67,6 +72,7 @@ void BagReader::Impl::rebase() {
   origin = t0;
   for (auto& s : imu) s.t_ns -= origin;
   for (auto& s : wheel) s.t_ns -= origin;
+  for (auto& e : gnss) e.t_ns -= origin;
   for (auto& p : truth) p.t = toSec(toNs(p.t) - origin);
   if (next_frame) next_frame->t_ns -= origin;
 }
@@ -94,19 +100,24 @@ BagReader::~BagReader() = default;
 
 bool BagReader::next(Measurement& m) {
   Impl& d = *impl_;
+  const auto at = [](bool has, TimeNs t) { return has ? t : INT64_MAX; };
   const bool has_imu = d.i_imu < d.imu.size(), has_wheel = d.i_wheel < d.wheel.size();
-  const TimeNs t_imu = has_imu ? d.imu[d.i_imu].t_ns : INT64_MAX;
-  const TimeNs t_wheel = has_wheel ? d.wheel[d.i_wheel].t_ns : INT64_MAX;
-  const TimeNs t_frame = d.next_frame ? d.next_frame->t_ns : INT64_MAX;
-  // Ties: IMU < wheel < RGB-D (the dataset's and the simulator's order).
-  if (has_imu && t_imu <= t_wheel && t_imu <= t_frame) {
+  const bool has_gnss = d.i_gnss < d.gnss.size();
+  const TimeNs t_imu = at(has_imu, has_imu ? d.imu[d.i_imu].t_ns : 0);
+  const TimeNs t_wheel = at(has_wheel, has_wheel ? d.wheel[d.i_wheel].t_ns : 0);
+  const TimeNs t_frame = at(bool(d.next_frame), d.next_frame ? d.next_frame->t_ns : 0);
+  const TimeNs t_gnss = at(has_gnss, has_gnss ? d.gnss[d.i_gnss].t_ns : 0);
+  // Ties: IMU < wheel < RGB-D < GNSS (the dataset's and the simulator's order).
+  if (has_imu && t_imu <= t_wheel && t_imu <= t_frame && t_imu <= t_gnss) {
     m = d.imu[d.i_imu++];
-  } else if (has_wheel && t_wheel <= t_frame) {
+  } else if (has_wheel && t_wheel <= t_frame && t_wheel <= t_gnss) {
     m = d.wheel[d.i_wheel++];
-  } else if (d.next_frame) {
+  } else if (d.next_frame && t_frame <= t_gnss) {
     m = std::move(*d.next_frame);
     ++d.delivered_frames;
     d.pullFrame();
+  } else if (has_gnss) {
+    m = d.gnss[d.i_gnss++];
   } else {
     return false;
   }
@@ -115,8 +126,9 @@ bool BagReader::next(Measurement& m) {
 
 const Calibration& BagReader::calibration() const { return impl_->calib; }
 const std::vector<StampedPose>& BagReader::truth() const { return impl_->truth; }
+const gnss::NavData& BagReader::navData() const { return impl_->nav; }
 std::size_t BagReader::count() const {
-  return impl_->imu.size() + impl_->wheel.size() + impl_->frames->colorCount();
+  return impl_->imu.size() + impl_->wheel.size() + impl_->gnss.size() + impl_->frames->colorCount();
 }
 TimeNs BagReader::timeOrigin() const { return impl_->origin; }
 
@@ -125,6 +137,7 @@ ImportStats BagReader::stats() const {
   s.imu = impl_->imu.size();
   s.odom = impl_->wheel.size();
   s.truth = impl_->truth.size();
+  s.gnss = impl_->gnss.size();
   s.frames = impl_->delivered_frames;
   s.unpaired_color = impl_->frames->unpaired();
   return s;

@@ -1,13 +1,15 @@
 // Reads a ROS 1 bag (a real robot's, or one from exportDatasetToBag) as the same time-ordered
 // stream of gf::Measurement the simulator and the dataset reader produce: sorted by stamp,
-// ties IMU < wheel < RGB-D (GNSS topics are not imported yet).
+// ties IMU < wheel < RGB-D < GNSS.
 //
 // Inputs (topic names in ImportOptions::topics): sensor_msgs/Imu, nav_msgs/Odometry (v from
 // twist.linear.x, yaw rate from twist.angular.z), colour sensor_msgs/Image (rgb8, bgr8, mono8)
 // or sensor_msgs/CompressedImage (jpeg/png), depth sensor_msgs/Image (16UC1 mm or 32FC1 m)
 // paired with the colour frame whose stamp is within pair_tolerance_s, and optionally
-// geometry_msgs/PoseStamped ground truth. Measurement times are the header stamps (minus the
-// first stamp with rebase_time). Calibration comes from outside (our calibration YAML).
+// geometry_msgs/PoseStamped ground truth and gnss_comm GNSS topics (GnssMeasMsg epochs into
+// the stream, timed by their bag time; ephemerides and iono into navData()). Measurement times
+// are the header stamps (minus the first stamp with rebase_time). Calibration comes from
+// outside (our calibration YAML).
 //
 // Strict: a missing or wrongly typed topic, an unknown encoding, a stamp not after the previous
 // one on its topic, an image of the wrong size or a truncated/unreadable bag throw
@@ -20,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "estimator/gnss/ephemeris.hpp"
 #include "estimator/io/tum.hpp"
 #include "estimator/types/calibration.hpp"
 #include "estimator/types/measurements.hpp"
@@ -35,7 +38,7 @@ struct ImportOptions {
 };
 
 struct ImportStats {
-  std::size_t imu = 0, odom = 0, frames = 0, truth = 0;
+  std::size_t imu = 0, odom = 0, frames = 0, truth = 0, gnss = 0;
   std::size_t unpaired_color = 0;  // colour frames without a depth image within the tolerance
 };
 
@@ -53,6 +56,8 @@ class BagReader {
   const Calibration& calibration() const;
   /// Ground truth T_w_b (s on the measurement clock); empty when the topic is absent.
   const std::vector<StampedPose>& truth() const;
+  /// Ephemerides and Klobuchar parameters from the GNSS topics (empty when absent).
+  const gnss::NavData& navData() const;
   /// IMU + odometry + colour messages (an upper bound of the stream length, for progress).
   std::size_t count() const;
   /// The stamp subtracted from every time (0 without rebase_time), ns.
