@@ -3,6 +3,7 @@
 // GF_BUILD_ROS.
 #include "estimator/types/calibration.hpp"
 #include "interop/ros/bag_import.hpp"
+#include "interop/ros/vins_calib.hpp"
 #include "scenarios/run/runner.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/run_common.hpp"
@@ -49,15 +50,22 @@ void setupReplayRosbag(CLI::App& app, int& rc) {
   auto opts = std::make_shared<ros_interop::ImportOptions>();
   CLI::App* cmd = app.add_subcommand("replay-rosbag", "Run the estimator and checks on a ROS 1 bag");
   cmd->add_option("bag", *bag, "ROS 1 bag file")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--calibration", *calib, "Calibration YAML (our format, e.g. a dataset's calibration.yaml)")
-      ->required()->check(CLI::ExistingFile);
+  auto vins = std::make_shared<std::string>();
+  CLI::Option* c_opt = cmd->add_option("--calibration", *calib, "Calibration YAML (our format, e.g. a dataset's calibration.yaml)")
+                           ->check(CLI::ExistingFile);
+  CLI::Option* v_opt = cmd->add_option("--vins-config", *vins, "Or: a Ground-Fusion/VINS node config (calibration converted)")
+                           ->check(CLI::ExistingFile);
+  c_opt->excludes(v_opt);
+  v_opt->excludes(c_opt);
   cmd->add_option("--scenario", args->scenario, "Scenario YAML (estimator config and checks)")
       ->required()->check(CLI::ExistingFile);
   addScenarioOptions(cmd, *args);
   addTopicOptions(cmd, *opts);
-  cmd->callback([args, bag, calib, opts, &rc] {
+  cmd->callback([args, bag, calib, vins, opts, &rc] {
+    if (calib->empty() && vins->empty()) throw CLI::RequiredError("--calibration or --vins-config");
     const Scenario s = loadFromArgs(*args);
-    BagSource source(*bag, loadCalibration(*calib), *opts);
+    const Calibration c = calib->empty() ? ros_interop::calibrationFromVinsConfig(*vins) : loadCalibration(*calib);
+    BagSource source(*bag, c, *opts);
     RunOptions ro;
     ro.out_dir = args->out.empty() ? outDir(*args, s) + "-rosbag" : args->out;
     ro.progress = !args->quiet;
