@@ -7,8 +7,12 @@
 #include <stdexcept>
 #include <string>
 
+#include <chrono>
+#include <vector>
+
 #include "sim/render/camera_model.hpp"
 #include "sim/render/renderer.hpp"
+#include "sim/simulator.hpp"
 
 namespace {
 
@@ -77,6 +81,37 @@ void BM_CameraSensorModel(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_CameraSensorModel)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// Whole-sim real-time factor per world: 640x480 RGB-D at 15 Hz + IMU 200 Hz + wheel 25 Hz,
+// driving 0.5 m/s straight with a turn on the spot (arg 1 = 1: motion blur on, 30 ms exposure,
+// 8 sub-frames). One iteration each; counter rtf = simulated s / wall s.
+const char* const kWorlds[] = {"office", "darkroom", "wall", "hall", "corridor",
+                               "carpet_loop", "slope", "rough", "flat"};
+
+void BM_SimWorld(benchmark::State& state) {
+  const std::string world = kWorlds[state.range(0)];
+  const bool blur = state.range(1) != 0;
+  gf::sim::SimConfig c;
+  c.world_path = std::string(GF_SOURCE_DATA_DIR) + "/assets/worlds/" + world + ".xml";
+  c.robot_path = std::string(GF_SOURCE_DATA_DIR) + "/assets/robot/robot.xml";
+  c.duration_s = blur ? 4.0 : 8.0;
+  c.route.commands = {{0.0, 5.0, 0.5, 0.0}, {5.0, 6.0, 0.0, 0.8}, {6.0, 8.0, 0.5, 0.0}};
+  if (blur) c.faults.push_back({"motion_blur", 0.0, c.duration_s, {{"exposure_s", 0.03}}});
+  double wall_s = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    gf::sim::Simulator sim(c);
+    std::vector<gf::Measurement> out;
+    while (sim.next(out)) out.clear();
+    wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  state.SetLabel(world + (blur ? "+blur" : ""));
+  state.counters["rtf"] = c.duration_s / wall_s;
+}
+BENCHMARK(BM_SimWorld)
+    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6, 7, 8}, {0, 1}})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond);
 
 }  // namespace
 

@@ -20,6 +20,16 @@ const std::vector<FaultEvent>& Simulator::faultTimeline() const {
   return impl_->faults->timeline();
 }
 
+void Simulator::enableSegmentation(bool on) { impl_->segmentation = on; }
+
+bool Simulator::takeSegment(TimeNs t_ns, cv::Mat& mask) {
+  const auto it = impl_->segments.find(t_ns);
+  if (it == impl_->segments.end()) return false;
+  mask = it->second;
+  impl_->segments.erase(it);
+  return true;
+}
+
 const std::vector<WheelTruthSample>& Simulator::wheelTruth() const {
   return impl_->wheel_truth;
 }

@@ -55,6 +55,13 @@ class Simulator {
   /// Ground truth so far, at physics rate.
   const std::vector<TruthSample>& truth() const;
   const std::vector<FaultEvent>& faultTimeline() const;
+  /// Renders a segmentation pass with every camera frame (off by default; call before the
+  /// first next()). Costs a second render pass per frame.
+  void enableSegmentation(bool on);
+  /// Moving-object mask of the released frame at t_ns (CV_8UC1, 255 = the pixel shows a
+  /// moving object, i.e. a walking person; PeopleMover::movingMask), removed from the
+  /// simulator when taken. False when there is none (segmentation off, or already taken).
+  bool takeSegment(TimeNs t_ns, cv::Mat& mask);
   /// Per-wheel contact truth so far, every 10 ms (slip = rim_mps - ground_mps).
   const std::vector<WheelTruthSample>& wheelTruth() const;
   double time() const;  // s

@@ -159,7 +159,13 @@ void Simulator::Impl::renderIfDue(TimeNs t) {
     if (!faults->empty()) blurSubframe(t, frame_t);
     return;
   }
-  renderer->render(model.get(), data.get(), robot->cameraId(), rgb_scratch, depth_scratch);
+  renderer->render(model.get(), data.get(), robot->cameraId(), rgb_scratch, depth_scratch,
+                   segmentation ? &seg_scratch : nullptr);
+  if (segmentation) {
+    const double ts = toSec(t);
+    const bool moving = faults->peopleVisible(ts) && faults->peopleTime(ts + 1e-3) > faults->peopleTime(ts);
+    segments[t] = people->movingMask(seg_scratch, moving);
+  }
   if (!faults->empty()) cameraFaults(t);
   pending.emplace_back(camera->apply(t, rgb_scratch, depth_scratch));
   while (toNs(static_cast<double>(next_frame) / cfg.camera.rate_hz) <= t) ++next_frame;

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -74,6 +75,9 @@ struct Simulator::Impl {
   double prev_wheel_speed = 0;  // mean |wheel rim speed|, m/s
 
   cv::Mat rgb_scratch, depth_scratch;  // renderer outputs
+  bool segmentation = false;            // render moving-object masks with each frame
+  cv::Mat seg_scratch;                  // body id per pixel
+  std::map<TimeNs, cv::Mat> segments;   // masks of produced frames, until taken
 
   // Camera faults (used only when faults are configured).
   ExposureAccumulator blur_acc;  // motion-blur sub-frames of the next frame

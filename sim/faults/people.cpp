@@ -31,6 +31,13 @@ std::vector<int> PeopleMover::bodyIds() const {
   return ids;
 }
 
+cv::Mat PeopleMover::movingMask(const cv::Mat& segment_id32s, bool moving) const {
+  cv::Mat mask = cv::Mat::zeros(segment_id32s.size(), CV_8UC1);
+  if (!moving) return mask;
+  for (const Walker& w : walkers_) mask.setTo(255, segment_id32s == w.body);
+  return mask;
+}
+
 void PeopleMover::apply(mjData* d, double t_s, bool visible) const {
   for (const Walker& w : walkers_) {
     const double th = 2 * M_PI * t_s / w.period_s + w.phase_rad;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <mujoco/mujoco.h>
+#include <opencv2/core.hpp>
 
 namespace gf::sim {
 
@@ -25,6 +26,9 @@ class PeopleMover {
   /// Sets every walker's mocap pose for scenario time t_s; hidden walkers are parked
   /// `park_depth_m` below the floor (out of every view).
   void apply(mjData* d, double t_s, bool visible = true) const;
+  /// "Pixel belongs to a moving object": CV_8UC1, 255 where the segmentation image (body id
+  /// per pixel, Renderer::render) shows a walker and `moving` is true, 0 elsewhere.
+  cv::Mat movingMask(const cv::Mat& segment_id32s, bool moving) const;
   static constexpr double park_depth_m = 10.0;
 
  private:

@@ -165,14 +165,40 @@ TEST(NewFaults, DynamicObjectsWalkOnlyInsideWindows) {
   EXPECT_TRUE(f.peopleVisible(1.0));  // in view, standing
   FaultInjector none({});
   EXPECT_DOUBLE_EQ(none.peopleTime(5.0), 5.0);
-  // In the hall: standing still before the window, walking inside.
+}
+
+// Moving-object masks: walkers in view are "moving" only while they walk.
+TEST(NewFaults, SegmentMasksMarkWalkersOnlyWhileTheyWalk) {
   SimConfig c;
   c.world_path = test::assetPath("worlds/hall.xml");
   c.robot_path = test::assetPath("robot/robot.xml");
-  c.duration_s = 0.1;
-  c.camera.enabled = false;
-  c.faults = {{"dynamic_objects", 2.0, 4.0, {}}};
-  EXPECT_NO_THROW(Simulator{c});
+  c.duration_s = 3.0;
+  c.camera.width = 160;
+  c.camera.height = 120;
+  c.faults = {{"dynamic_objects", 1.0, 2.0, {}}};
+  Simulator sim(c);
+  sim.enableSegmentation(true);
+  std::vector<Measurement> out;
+  int frames = 0, moving_in = 0, moving_out = 0;
+  while (sim.next(out)) {
+    for (const Measurement& x : out) {
+      const auto* f = std::get_if<RgbdFrame>(&x);
+      if (!f) continue;
+      cv::Mat mask;
+      ASSERT_TRUE(sim.takeSegment(f->t_ns, mask));
+      ASSERT_EQ(mask.type(), CV_8UC1);
+      const double t = toSec(f->t_ns);
+      (t >= 1.0 && t < 2.0 ? moving_in : moving_out) += cv::countNonZero(mask);
+      ++frames;
+      EXPECT_FALSE(sim.takeSegment(f->t_ns, mask));
+    }
+    out.clear();
+  }
+  std::printf("segment masks: %d frames, moving pixels %d inside, %d outside the window\n",
+              frames, moving_in, moving_out);
+  EXPECT_EQ(frames, 46);
+  EXPECT_GT(moving_in, 1000);
+  EXPECT_EQ(moving_out, 0);
 }
 
 TEST(NewFaults, TimelineCarriesParamsAndTruthToJsonl) {
