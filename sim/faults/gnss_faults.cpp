@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <random>
 
 #include "sim/faults/fault_params.hpp"
 
@@ -49,17 +50,10 @@ void multipath(const FaultSpec& f, GnssEpoch& e) {
   }
 }
 
-// Standard normal number from a 64-bit key (splitmix64 + Box-Muller).
+// Standard normal number from a 64-bit key (a generator seeded by the key: stateless faults).
 double hashNormal(std::uint64_t key) {
-  auto mix = [](std::uint64_t z) {
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  };
-  const std::uint64_t a = mix(key * 0x9E3779B97F4A7C15ULL + 1), b = mix(a + 0x632BE59BD9B4E019ULL);
-  const double u1 = (static_cast<double>(a >> 11) + 0.5) / 9007199254740992.0;
-  const double u2 = static_cast<double>(b >> 11) / 9007199254740992.0;
-  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * M_PI * u2);
+  std::mt19937_64 rng(key * 0x9E3779B97F4A7C15ULL + 0x632BE59BD9B4E019ULL);
+  return std::normal_distribution<double>(0.0, 1.0)(rng);
 }
 
 void extraNoise(const FaultSpec& f, GnssEpoch& e) {

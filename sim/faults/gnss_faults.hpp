@@ -9,7 +9,7 @@
 //                   on satellite `prn` (of system `sys`: 0 GPS, 1 Galileo, 2 BeiDou; default
 //                   any) or, without `prn`, on the `count` (default 2) weakest
 //   gnss_noise      extra white noise: pseudorange std `sigma_m` (default 3 m), Doppler std
-//                   `dopp_sigma_hz` (default 0); the noise is a hash of (epoch time, satellite)
+//                   `dopp_sigma_hz` (default 0); the noise is seeded by (epoch time, satellite)
 //                   so faults stay stateless and deterministic
 #pragma once
 
