@@ -32,7 +32,7 @@ void DenseMap::fuseKeyframe(std::uint64_t id, const RgbdFrame& f, const Pose& T_
   live_.emplace(id, std::move(s));
   ++keyframes_;
   if (opt_.prune_every > 0 && keyframes_ % static_cast<std::size_t>(opt_.prune_every) == 0)
-    pruned_ += map_.prune(opt_.max_miss_ratio, 2);
+    pruned_ += map_.prune(opt_.max_miss_ratio, opt_.max_miss_run, 2);
 }
 
 bool DenseMap::updatePose(std::uint64_t id, const Pose& T_w_c) {
@@ -58,7 +58,7 @@ std::vector<std::uint64_t> DenseMap::liveIds() const {
 }
 
 std::vector<MapPoint> DenseMap::points() const {
-  return map_.points(opt_.min_observations, opt_.max_miss_ratio);
+  return map_.points(opt_.min_observations, opt_.max_miss_ratio, opt_.max_miss_run);
 }
 
 DenseMap::Stats DenseMap::stats() const {

@@ -7,7 +7,7 @@
 namespace gf {
 namespace {
 
-cv::Mat minPool(const cv::Mat& depth_mm, int s) {
+cv::Mat minPool(const cv::Mat& depth_mm, int s, float no_return_mm) {
   const int cols = (depth_mm.cols + s - 1) / s, rows = (depth_mm.rows + s - 1) / s;
   cv::Mat pooled(rows, cols, CV_32FC1, cv::Scalar(0));
   for (int j = 0; j < rows; ++j)
@@ -17,8 +17,8 @@ cv::Mat minPool(const cv::Mat& depth_mm, int s) {
       for (int v = j * s; v < std::min((j + 1) * s, depth_mm.rows) && !hole; ++v)
         for (int u = i * s; u < std::min((i + 1) * s, depth_mm.cols); ++u) {
           const std::uint16_t d = depth_mm.at<std::uint16_t>(v, u);
-          if (d == 0) { hole = true; break; }
-          m = std::min(m, static_cast<float>(d));
+          if (d == 0 && no_return_mm <= 0) { hole = true; break; }
+          m = std::min(m, d == 0 ? no_return_mm : static_cast<float>(d));
         }
       pooled.at<float>(j, i) = hole ? 0.f : m * 1e-3f;
     }
@@ -57,8 +57,8 @@ bool blockVisible(const CarveContext& c, const Eigen::Vector3f& centre_w, float 
 
 }  // namespace
 
-cv::Mat carvingDepth(const cv::Mat& depth_mm, int stride) {
-  const cv::Mat pooled = minPool(depth_mm, stride);
+cv::Mat carvingDepth(const cv::Mat& depth_mm, int stride, float no_return_m) {
+  const cv::Mat pooled = minPool(depth_mm, stride, no_return_m * 1e3f);
   cv::Mat out(pooled.size(), CV_32FC1, cv::Scalar(0));
   for (int j = 0; j < pooled.rows; ++j)
     for (int i = 0; i < pooled.cols; ++i) {
@@ -77,7 +77,8 @@ cv::Mat carvingDepth(const cv::Mat& depth_mm, int stride) {
 
 std::size_t carveFreeSpace(VoxelMap& map, const cv::Mat& depth_mm, const CameraModel& cam,
                            const Pose& T_w_c, const MapOptions& o) {
-  const cv::Mat depth = carvingDepth(depth_mm, o.carve_stride);
+  const float no_return = o.carve_no_return ? static_cast<float>(cam.intrinsics().depth_max_m) : 0.f;
+  const cv::Mat depth = carvingDepth(depth_mm, o.carve_stride, no_return);
   double dmax = 0;
   cv::minMaxLoc(depth, nullptr, &dmax);
   if (dmax <= 0) return 0;
@@ -94,6 +95,7 @@ std::size_t carveFreeSpace(VoxelMap& map, const cv::Mat& depth_mm, const CameraM
     for (Voxel& v : blk.voxels)
       if (v.weight > 0 && seenThrough(c, v.mean())) {
         if (v.misses < 0xffff) ++v.misses;
+        if (v.miss_run < 0xff) ++v.miss_run;
         ++n;
       }
   }

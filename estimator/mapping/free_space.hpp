@@ -19,11 +19,13 @@
 namespace gf {
 
 /// Min-pooled depth (m) on cells of `stride` pixels, then eroded over 3x3 cells: 0 where any
-/// pixel of the neighbourhood has no depth. depth_mm: CV_16UC1. Returns CV_32FC1.
-cv::Mat carvingDepth(const cv::Mat& depth_mm, int stride);
+/// pixel of the neighbourhood has no depth. With no_return_m > 0 a pixel without depth counts
+/// as a return at no_return_m instead. depth_mm: CV_16UC1. Returns CV_32FC1.
+cv::Mat carvingDepth(const cv::Mat& depth_mm, int stride, float no_return_m = 0.f);
 
 /// Counts one miss on each voxel seen through by this keyframe (camera pose T_w_c, pinhole
-/// projection: distortion is ignored, within the carving tolerance). Returns voxels touched.
+/// projection: distortion is ignored, within the carving tolerance). Pixels without depth count
+/// as free up to cam depth_max_m when o.carve_no_return. Returns voxels touched.
 std::size_t carveFreeSpace(VoxelMap& map, const cv::Mat& depth_mm, const CameraModel& cam,
                            const Pose& T_w_c, const MapOptions& o);
 

@@ -21,6 +21,7 @@ std::size_t KeyframeMapper::sync(const std::vector<Estimator::WindowFrame>& wind
   const auto t0 = std::chrono::steady_clock::now();
   std::set<TimeNs> in_window;
   std::size_t fused = 0;
+  double hook_ms = 0;
   for (const auto& w : window) {
     in_window.insert(w.t_ns);
     const auto id = static_cast<std::uint64_t>(w.t_ns);
@@ -33,7 +34,11 @@ std::size_t KeyframeMapper::sync(const std::vector<Estimator::WindowFrame>& wind
     if (!w.keyframe || img == images_.end() || poses_.count(w.t_ns)) continue;
     map_.fuseKeyframe(id, img->second, w.T_w_c);
     poses_[w.t_ns] = w.T_w_c;
-    if (hook_) hook_(w.t_ns, img->second);
+    if (hook_) {  // not part of the map's own update time
+      const auto h0 = std::chrono::steady_clock::now();
+      hook_(w.t_ns, img->second);
+      hook_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - h0).count();
+    }
     images_.erase(img);
     ++fused;
   }
@@ -47,7 +52,7 @@ std::size_t KeyframeMapper::sync(const std::vector<Estimator::WindowFrame>& wind
     it = keep ? std::next(it) : images_.erase(it);
   }
   if (fused > 0)
-    fuse_ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    fuse_ms_.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() - hook_ms);
   return fused;
 }
 

@@ -35,7 +35,8 @@ class KeyframeMapper {
 
   DenseMap& map() { return map_; }
   const DenseMap& map() const { return map_; }
-  /// Wall time of each sync() that fused a keyframe (fusion + carving + re-posing), ms.
+  /// Wall time of each sync() that fused a keyframe (fusion + carving + re-posing, without
+  /// the fuse hook), ms.
   const std::vector<double>& fuseMs() const { return fuse_ms_; }
   /// Camera pose each fused keyframe had when it was frozen or (live) now, by time.
   const std::map<TimeNs, Pose>& keyframePoses() const { return poses_; }

@@ -20,7 +20,9 @@ MapOptions loadMapOptions(const YAML::Node& node, const std::string& file, const
   m.getInRange("carve_margin_m", o.carve_margin_m, 0.0, 10.0);
   m.getInRange("carve_depth_ratio", o.carve_depth_ratio, 0.0, 1.0);
   m.getInRange("carve_stride", o.carve_stride, 1, 64);
+  m.get("carve_no_return", o.carve_no_return);
   m.getInRange("max_miss_ratio", o.max_miss_ratio, 0.0, 1000.0);
+  m.getInRange("max_miss_run", o.max_miss_run, 1, 255);
   m.getInRange("prune_every", o.prune_every, 0, 100000);
   m.getInRange("repose_m", o.repose_m, 0.0, 10.0);
   m.getInRange("repose_rad", o.repose_rad, 0.0, 10.0);

@@ -23,7 +23,12 @@ struct MapOptions {
   double carve_margin_m = 0.08;  // free space: a voxel is seen through when the measured depth
   double carve_depth_ratio = 0.03;  // lies > margin + ratio * z behind it (z: voxel depth, m)
   int carve_stride = 4;          // pixel cell of the min-pooled carving depth image
+  bool carve_no_return = true;   // depth 0 means "nothing up to the camera's depth_max_m" (the
+                                 // sim and most drivers zero out-of-range depth): rays into
+                                 // open space carve too (min-pooling keeps edges safe)
   double max_miss_ratio = 1.0;   // export only voxels with misses <= ratio * hits
+  int max_miss_run = 3;          // ... and seen through by fewer keyframes in a row since
+                                 // their last hit (people who walked away)
   int prune_every = 10;          // keyframes between deleting carved-away voxels (0 = never)
   // Window re-optimization: a keyframe whose pose moved more than this is re-fused.
   double repose_m = 0.002;       // m

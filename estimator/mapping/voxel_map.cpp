@@ -68,6 +68,7 @@ bool VoxelMap::add(const Eigen::Vector3f& p_w, const Eigen::Vector3f& rgb, float
   v->rgb += weight * rgb;
   v->weight += weight;
   if (v->hits < 0xffff) ++v->hits;
+  v->miss_run = 0;
   return true;
 }
 
@@ -101,12 +102,12 @@ const Voxel* VoxelMap::find(const Eigen::Vector3f& p_w) const {
   return const_cast<VoxelMap*>(this)->lookup(p_w, false);
 }
 
-std::vector<MapPoint> VoxelMap::points(int min_hits, double max_miss_ratio) const {
+std::vector<MapPoint> VoxelMap::points(int min_hits, double max_miss_ratio, int max_miss_run) const {
   std::vector<MapPoint> out;
   out.reserve(n_voxels_);
   for (const auto& [key, blk] : blocks_)
     for (const Voxel& v : blk.voxels) {
-      if (v.hits < min_hits || v.misses > max_miss_ratio * v.hits || v.weight <= 0) continue;
+      if (v.hits < min_hits || carved(v, max_miss_ratio, max_miss_run) || v.weight <= 0) continue;
       MapPoint p;
       p.p = v.mean();
       const Eigen::Vector3f c = v.rgb / v.weight;
@@ -116,13 +117,13 @@ std::vector<MapPoint> VoxelMap::points(int min_hits, double max_miss_ratio) cons
   return out;
 }
 
-std::size_t VoxelMap::prune(double max_miss_ratio, int slack) {
+std::size_t VoxelMap::prune(double max_miss_ratio, int max_miss_run, int slack) {
   std::size_t n = 0;
   for (auto it = blocks_.begin(); it != blocks_.end();) {
     Block& blk = it->second;
     for (int i = static_cast<int>(blk.voxels.size()) - 1; i >= 0; --i) {
       const Voxel& v = blk.voxels[i];
-      if (v.misses <= max_miss_ratio * v.hits + slack) continue;
+      if (v.misses <= max_miss_ratio * v.hits + slack && v.miss_run < max_miss_run + slack) continue;
       blk.index[v.local] = -1;
       if (i + 1 != static_cast<int>(blk.voxels.size())) {
         blk.voxels[i] = blk.voxels.back();

@@ -31,6 +31,7 @@ struct Voxel {
   std::uint16_t hits = 0;    // keyframe entries that landed here
   std::uint16_t misses = 0;  // keyframes whose depth showed free space behind it
   std::uint16_t local = 0;   // index inside its block (x + 8 y + 64 z)
+  std::uint8_t miss_run = 0; // misses since the last hit (what moved away stays seen through)
 
   Eigen::Vector3f mean() const { return sum / weight; }
 };
@@ -57,10 +58,15 @@ class VoxelMap {
   /// The voxel holding p_w, or nullptr.
   const Voxel* find(const Eigen::Vector3f& p_w) const;
 
-  /// Points of the voxels seen by >= min_hits keyframes with misses <= max_miss_ratio * hits.
-  std::vector<MapPoint> points(int min_hits, double max_miss_ratio) const;
-  /// Deletes voxels with misses > max_miss_ratio * hits + slack; returns how many.
-  std::size_t prune(double max_miss_ratio, int slack);
+  /// A voxel is carved away when misses > max_miss_ratio * hits or miss_run >= max_miss_run.
+  static bool carved(const Voxel& v, double max_miss_ratio, int max_miss_run) {
+    return v.misses > max_miss_ratio * v.hits || v.miss_run >= max_miss_run;
+  }
+  /// Points of the voxels seen by >= min_hits keyframes and not carved away.
+  std::vector<MapPoint> points(int min_hits, double max_miss_ratio, int max_miss_run) const;
+  /// Deletes voxels with misses > max_miss_ratio * hits + slack or miss_run >= max_miss_run +
+  /// slack; returns how many.
+  std::size_t prune(double max_miss_ratio, int max_miss_run, int slack);
 
   std::unordered_map<std::uint64_t, Block>& blocks() { return blocks_; }
   const std::unordered_map<std::uint64_t, Block>& blocks() const { return blocks_; }

@@ -117,6 +117,50 @@ TEST(DenseMap, PersonSeenOnceThenSeenThroughLeavesNoGhost) {
   EXPECT_GT(wall, 500);
 }
 
+TEST(DenseMap, PersonWhoStoodThenLeftIsRemovedByConsecutiveMisses) {
+  Scene person;
+  person.has_box = true;
+  Scene empty;
+  MapOptions o = testOptions();
+  o.max_miss_ratio = 10;  // the ratio alone would keep a voxel hit 5 times
+  DenseMap map(o, smallCamera());
+  const Pose T = lookingX({0, 0, 1});
+  for (int k = 0; k < 5; ++k) map.fuseKeyframe(k, render(person, smallCamera(), T, 20 + k), T);
+  auto onBox = [&]() {
+    int n = 0;
+    for (const auto& p : map.points())
+      if (p.p.x() < 2.0f && p.p.z() > 0.1f) ++n;
+    return n;
+  };
+  EXPECT_GT(onBox(), 50);
+  map.fuseKeyframe(10, render(empty, smallCamera(), T, 30), T);
+  map.fuseKeyframe(11, render(empty, smallCamera(), T, 31), T);
+  EXPECT_GT(onBox(), 50);  // two misses in a row: still there
+  map.fuseKeyframe(12, render(empty, smallCamera(), T, 32), T);
+  EXPECT_EQ(onBox(), 0);   // max_miss_run = 3
+}
+
+TEST(DenseMap, RaysWithoutReturnCarveAPersonInOpenSpace) {
+  Scene person;
+  person.has_box = true;
+  person.wall_x = 50;  // beyond the 6 m range: no depth above the horizon
+  Scene open = person;
+  open.has_box = false;
+  for (bool no_return : {true, false}) {
+    MapOptions o = testOptions();
+    o.carve_no_return = no_return;
+    DenseMap map(o, smallCamera());
+    const Pose T = lookingX({0, 0, 1});
+    map.fuseKeyframe(1, render(person, smallCamera(), T, 3), T);
+    for (int k = 0; k < 4; ++k) map.fuseKeyframe(10 + k, render(open, smallCamera(), T, 4 + k), T);
+    int upper_body = 0;  // in front of open space only
+    for (const auto& p : map.points())
+      if (p.p.x() < 2.0f && p.p.z() > 1.02f) ++upper_body;
+    if (no_return) EXPECT_EQ(upper_body, 0);
+    else EXPECT_GT(upper_body, 10);
+  }
+}
+
 TEST(DenseMap, MinObservationsHidesVoxelsSeenOnce) {
   Scene s;
   MapOptions o = testOptions();

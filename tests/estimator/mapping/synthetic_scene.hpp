@@ -83,7 +83,7 @@ inline RgbdFrame render(const Scene& s, const CameraIntrinsics& c, const Pose& T
       const Eigen::Vector3d ray_c((u - c.cx) / c.fx, (v - c.cy) / c.fy, 1.0);
       int which = -1;
       const double z = castRay(s, T_w_c.p, T_w_c.q * ray_c, &which);
-      if (which < 0 || !std::isfinite(z)) continue;
+      if (which < 0 || !std::isfinite(z) || z > c.depth_max_m) continue;  // no return: 0
       const double zn = z + s.noise_m * n(rng);
       f.depth.at<std::uint16_t>(v, u) = static_cast<std::uint16_t>(std::lround(zn * 1e3));
       f.rgb.at<cv::Vec3b>(v, u) = colours[which];
