@@ -26,7 +26,7 @@ void checkIncreasing(const dataset::CsvReader& csv, TimeNs t, TimeNs prev, bool 
 /// Validates "<sub>/<t_ns>.png" for the row's t_ns and that the file exists; returns it.
 std::string checkImage(const dataset::CsvReader& csv, std::size_t col, const std::string& sub,
                        TimeNs t, const std::string& dir) {
-  const std::string rel = csv.stringAt(col);
+  const std::string& rel = csv.stringAt(col);
   const std::string want = sub + "/" + dataset::imageName(t);
   TimeNs named = 0;
   const bool prefix_ok = rel.compare(0, sub.size() + 1, sub + "/") == 0;

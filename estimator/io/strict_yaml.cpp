@@ -11,16 +11,37 @@ std::string where(const std::string& file, const YAML::Node& node) {
   return file + ":" + std::to_string(m.line + 1) + ": ";
 }
 
+namespace {
+
+/// Every map key in the tree must be a scalar (options are named by strings): a sequence or
+/// map used as a key ("? [a, b]: 1") is rejected here, before any reader converts keys.
+void checkScalarKeys(const YAML::Node& n, const std::string& file) {
+  if (n.IsMap()) {
+    for (const auto& kv : n) {
+      if (!kv.first.IsScalar()) throw InputError(where(file, kv.first) + "expected a string key");
+      checkScalarKeys(kv.second, file);
+    }
+  } else if (n.IsSequence()) {
+    for (const auto& e : n) checkScalarKeys(e, file);
+  }
+}
+
+}  // namespace
+
 YAML::Node loadYamlFile(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open file");
+  YAML::Node n;
   try {
-    YAML::Node n = YAML::Load(in);
-    if (!n.IsMap()) throw InputError(path + ":1: expected a YAML map at the top level");
-    return n;
+    n = YAML::Load(in);
   } catch (const YAML::ParserException& e) {
     throw InputError(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path + ": YAML error: " + e.msg);
   }
+  if (!n.IsMap()) throw InputError(path + ":1: expected a YAML map at the top level");
+  checkScalarKeys(n, path);
+  return n;
 }
 
 namespace {
@@ -88,6 +109,7 @@ void applyOverride(YAML::Node& root, const std::string& assignment) {
   } catch (const YAML::Exception& e) {
     throw InputError("--set '" + assignment + "': value is not valid YAML: " + e.msg);
   }
+  checkScalarKeys(parsed, "--set '" + assignment + "'");
   // yaml-cpp nodes are handles: walk with reset() so we never assign through a shared handle.
   YAML::Node cur;
   cur.reset(root);

@@ -34,7 +34,8 @@ void expectInputError(const std::function<void()>& f, const std::vector<std::str
     f();
     ADD_FAILURE() << "expected gf::InputError";
   } catch (const InputError& e) {
-    for (const auto& p : parts) EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
+    for (const auto& p : parts)
+      EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << e.what();
   }
 }
 
@@ -44,6 +45,18 @@ TEST(FuzzRegression, CalibrationNonNumberCoefficient) {
   ASSERT_FALSE(readAll(path).empty());
   expectInputError([&] { (void)loadCalibration(path); },
                    {path + ":13: ", "camera.coefficients", "expected a number"});
+}
+
+// A sequence used as a map key made yaml-cpp's TypedBadConversion escape the scenario loader
+// (key.as<std::string>() while merging the quick: section); every YAML file read through
+// loadYamlFile (scenarios, estimator options, calibration) now rejects non-scalar keys.
+TEST(FuzzRegression, YamlNonScalarKey) {
+  const std::string path = inputPath("scenario_sequence_key.yaml");
+  ASSERT_FALSE(readAll(path).empty());
+  expectInputError([&] { (void)loadYamlFile(path); }, {path + ":29: ", "expected a string key"});
+  YAML::Node root = YAML::Load("a: 1");
+  expectInputError([&] { applyOverride(root, "a={[1, 2]: 3}"); },
+                   {"--set 'a={[1, 2]: 3}'", "expected a string key"});
 }
 
 // An epoch in year 4042 overflowed t_ns (int64 nanoseconds): undefined behaviour in toNs().

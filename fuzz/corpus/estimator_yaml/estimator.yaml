@@ -1,0 +1,109 @@
+# Default estimator configuration (Ground-Fusion / VINS-Fusion values). Keys = members of
+# gf::EstimatorOptions (estimator/backend/estimator_options.hpp); every key is optional,
+# unknown keys are errors. Override on the command line with key=value (e.g. use_wheel=false).
+
+# sliding window
+window_size: 10                # keyframes kept between solves
+keyframe_parallax_px: 10.0     # mean parallax for a keyframe, px at focal 600
+min_tracked_for_keyframe: 20   # fewer tracked features -> keyframe
+
+# solver
+trust_region: dogleg
+linear_solver: DENSE_SCHUR
+max_iterations: 8
+# Wall-clock budget per solve. A budget that is ever hit makes results depend on machine load,
+# so the testbed default is deterministic (max_iterations bounds the work instead); set 0.04
+# (the paper's 40 ms) for real-time deployment on a robot.
+max_solver_time_s: 10.0
+num_threads: 1                 # deterministic
+
+# visual
+visual_sigma_px: 1.5           # px at focal 600
+huber: 1.0
+outlier_reproj_px: 3.0         # px at focal 600
+min_depth_m: 0.1
+max_depth_m: 10.0
+depth_noise_k: 0.0025         # depth std = k d^2 + c (1/m)
+depth_noise_c: 0.003          # (m)
+max_landmarks: 150
+min_obs_for_landmark: 2
+
+# sensors
+use_wheel: true
+use_depth: true
+# Replace the wheel's yaw rate by the IMU gyro z (Ground-Fusion's option). Off by default here:
+# the gyro-wheel preintegration is built once with the bias estimate of its creation time (no
+# bias Jacobian), and on office3 it measured worse than the encoder yaw rate (quick ATE 0.030 vs
+# 0.017 m, full 0.051 vs 0.031 m). The ablation variant `imu_gyro_wheel` turns it on.
+imu_gyro_for_wheel: false
+use_planar: true
+roll_n: 0.05                   # rad
+pitch_n: 0.05                  # rad
+zpw_n: 0.05                    # m
+estimate_extrinsic: false
+marg_schur_landmarks: true     # fast landmark elimination in marginalization
+# noise: negative = from the calibration file
+acc_n: -1
+gyr_n: -1
+acc_w: -1
+gyr_w: -1
+wheel_v_n: -1
+wheel_w_n: -1
+
+# initialization
+init_still_acc_std: 0.05       # acc spread above the noise floor, m/s^2
+init_still_gyr_std: 0.01       # gyro spread above the noise floor, rad/s
+init_still_gyr_max: 0.05       # |mean gyro|, rad/s
+init_still_wheel_mps: 0.01     # m/s
+init_still_parallax_px: 0.5    # px at focal 600
+init_still_time_s: 0.5         # s
+init_visual_min_frames: 8
+init_min_depth_points: 15
+
+# failure detection
+fail_max_ba: 2.5               # m/s^2
+fail_max_bg: 1.0               # rad/s
+fail_max_jump_m: 5.0           # m
+fail_min_features: 8
+
+# corner cases (estimator/monitors)
+# Motion classifier: stationary when >= 2 of {IMU GLRT G < beta, wheel displacement per image
+# W < eta, mean parallax V < theta}. beta = 20: G of a resting IMU averages 6 (chi2 per sample
+# in units of the calibrated per-sample noise) with std ~1 over one 15 Hz interval; 0.2 m/s^2 of
+# acceleration or 0.1 rad/s of turning already doubles it. eta, theta: the paper's 1 mm, 0.5 px.
+use_zupt: true                 # zero-velocity factors while stationary (after init)
+zupt_glrt_threshold: 20.0      # beta
+zupt_wheel_disp_m: 0.001       # eta, m per image interval
+zupt_parallax_px: 0.5          # theta, px at focal 600
+zupt_min_frames: 3             # consecutive stationary intervals before ZUPT starts
+zupt_vel_sigma: 0.01           # m/s
+zupt_pos_sigma: 0.002          # m, still relative pose
+zupt_rot_sigma: 0.002          # rad, still relative pose
+# Wheel anomaly: |dp_wheel - dp_imu| between consecutive images > epsilon -> drop wheel factor
+use_wheel_anomaly: true
+wheel_anomaly_m: 0.015         # epsilon at 15 Hz (paper 0.015-0.02 m)
+wheel_anomaly_ref_dt_s: 0.0666667  # epsilon scales linearly for longer intervals, s
+# Moving-consistency check: mean reprojection residual of a landmark's predicted observations
+# > dynamic_reproj_px (px at focal 600) or 3-D error > dynamic_err3d_m -> dynamic, removed
+use_consistency_check: true
+dynamic_reproj_px: 10.0
+dynamic_err3d_m: 2.0
+# Depth validation: camera depth used only in [min_depth_m, max_depth_m] (else triangulated);
+# where it agrees with the two-view triangulated depth the inverse depth is held constant
+use_depth_validation: true
+depth_agree_sigmas: 3.0        # in camera-depth stds (depth_noise_k d^2 + depth_noise_c)
+depth_min_parallax_deg: 3.0    # triangulation angle needed, deg
+# Wheel-dynamic init: moving with too few features (or visual init failing) -> wheel + gyro
+use_wheel_dynamic_init: true
+init_wheel_min_frames: 5
+init_wheel_max_features: 20    # mean features per frame below -> too few for vision
+init_wheel_timeout_s: 3.0      # or visual init still failing after this long, s
+init_wheel_min_dist_m: 0.05    # wheel distance over the window, m
+
+tracker:
+  max_features: 150
+  min_distance_px: 30
+  flow_back: true
+  flow_back_max_px: 0.5
+  ransac: true
+  ransac_px: 1.0

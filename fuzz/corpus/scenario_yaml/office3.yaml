@@ -1,0 +1,35 @@
+# Office3 (Ground-Fusion paper): textured office loop, rich features. Default scenario.
+name: office3
+description: >
+  Textured office, ~26 m loop at 0.5 m/s. Visual initialization while moving; the full
+  RGB-D + IMU + wheel estimator must beat wheel dead-reckoning and the paper's 0.14 m.
+world: office
+duration: 60
+seed: 3
+robot: {x: 0, y: 0, yaw_deg: 0}
+route:
+  lookahead_m: 0.6
+  waypoints:
+    - {x: 3.0, y: 0.0, speed: 0.5}
+    - {x: 3.0, y: 2.0, speed: 0.5}
+    - {x: -3.0, y: 2.0, speed: 0.5}
+    - {x: -3.0, y: -2.0, speed: 0.5}
+    - {x: 3.0, y: -2.0, speed: 0.5}
+    - {x: 3.0, y: 0.0, speed: 0.5}
+    - {x: 0.5, y: 0.0, speed: 0.5, stop: 3}
+sensors:
+  camera: {width: 640, height: 480, rate_hz: 15}
+  imu: {rate_hz: 200}
+  wheel: {rate_hz: 25}
+estimator:
+  config: config/estimator.yaml
+  baselines: [wheel_odometry, gyro_wheel, eskf, vio_no_wheel]
+checks:
+  accuracy: {ate_rmse_max: 0.10, ate_pct_max: 0.5, align: se3}
+  init: {mode: visual, time_max_s: 1.5}
+  baselines: {must_beat: [wheel_odometry, vio_no_wheel]}
+# --quick (CI): 320x240 camera, first 20 s of the route; same bounds.
+quick:
+  duration: 20
+  sensors:
+    camera: {width: 320, height: 240}
