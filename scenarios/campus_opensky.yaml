@@ -2,18 +2,18 @@
 # simulated GNSS receiver on real broadcast ephemerides (ELKO, 2018-07-29).
 name: campus_opensky
 description: >
-  Outdoor campus, 150 m rectangle loop at 1.2 m/s under open sky (buildings >= 25 m away).
+  Outdoor campus, 156 m rectangle loop at 1.2 m/s under open sky (buildings >= 25 m away).
   GNSS at 1 Hz (GPS + Galileo + BeiDou, real broadcast orbits shifted to the scenario epoch).
   Until GNSS fusion exists the check is the ATE of the local RGB-D + IMU + wheel estimate.
 world: campus
-duration: 135
+duration: 140
 seed: 11
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   lookahead_m: 1.0
   waypoints:
-    - {x: 45.0, y: 0.0, speed: 1.2}
-    - {x: 45.0, y: 30.0, speed: 1.2}
+    - {x: 48.0, y: 0.0, speed: 1.2}
+    - {x: 48.0, y: 30.0, speed: 1.2}
     - {x: 0.0, y: 30.0, speed: 1.2}
     - {x: 0.0, y: 0.0, speed: 1.2}
     - {x: 3.0, y: 0.0, speed: 0.6, stop: 2}
@@ -27,7 +27,7 @@ estimator:
   baselines: [wheel_odometry]
 checks:
   accuracy: {ate_pct_max: 1.0, align: se3}
-# --quick (CI): 160x120 camera, first 30 s (45 m of the first side).
+# --quick (CI): 160x120 camera, first 30 s (34 m of the first side).
 quick:
   duration: 30
   sensors:

@@ -3,20 +3,20 @@
 # signals; trunks block) and comes back over open ground.
 name: tree
 description: >
-  Campus tree avenue: (0,0) -> (0,-20) -> east under 18 tree crowns to (48,-20) -> north to
-  (48,0) -> back west to (3,0), 1.0 m/s. Most satellites are NLOS under the crowns.
+  Campus tree avenue: (-3,0) -> (-3,-20) -> east under 18 tree crowns to (48,-20) -> north to
+  (48,0) -> back west to (0,0), 139 m at 1.0 m/s. Most satellites are NLOS under the crowns.
   Until GNSS fusion exists the check is the ATE of the local RGB-D + IMU + wheel estimate.
 world: campus
-duration: 140
+duration: 150
 seed: 12
-robot: {x: 0, y: 0, yaw_deg: -90}
+robot: {x: -3, y: 0, yaw_deg: -90}
 route:
   lookahead_m: 1.0
   waypoints:
-    - {x: 0.0, y: -20.0, speed: 1.0}
+    - {x: -3.0, y: -20.0, speed: 1.0}
     - {x: 48.0, y: -20.0, speed: 1.0}
     - {x: 48.0, y: 0.0, speed: 1.0}
-    - {x: 3.0, y: 0.0, speed: 1.0, stop: 2}
+    - {x: 0.0, y: 0.0, speed: 1.0, stop: 2}
 sensors:
   camera: {width: 640, height: 480, rate_hz: 15, depth_max_m: 10.0}
   imu: {rate_hz: 200}

@@ -4,13 +4,13 @@
   high plain near the IGS station ELKO, Nevada, whose broadcast ephemeris assets/gnss ships).
 
   Drivable, all on the flat ground (no obstacles on these paths, >= 3 m clearance):
-    - open-sky lawn: the rectangle loop (0,0) -> (45,0) -> (45,30) -> (0,30) -> (0,0), 150 m.
+    - open-sky lawn: the rectangle loop (0,0) -> (48,0) -> (48,30) -> (0,30) -> (0,0), 156 m.
       The nearest buildings are >= 25 m away and <= 16 m tall (they mask < 32 deg only in
       their own azimuths).
     - tree avenue: y = -20 from x = -3 to 48, under 18 trees (trunks at y = -16.5 and -23.5,
       every 5 m from x = 0 to 40; crowns = ellipsoids 8 m wide, 5.2 m tall, bottom at 2.9 m).
       Crowns are NLOS material (geom names tree_crown_*: signals pass attenuated and delayed),
-      trunks block. Reach it by x = 0 or x = 45 from the lawn.
+      trunks block. Reach it along x = -3 or x = 45 from the lawn (x = 0 .. 40 has trunks).
     - hall (drive-in building): x in [70, 86], y in [-8, 8], walls and roof 4 m high block every
       satellite; a 4 m wide door in the west wall, y in [-2, 2]. Enter along y = 0 from x < 65.
   Buildings: west block x in [-43, -27], y in [0, 30], 16 m; north block x in [2, 42],
