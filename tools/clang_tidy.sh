@@ -40,7 +40,12 @@ mode="${1:---since}"
 case "$mode" in
   --all) files=$known ;;
   --readers) files=$(grep -E '^(estimator/io/|estimator/gnss/(rinex_|gnss_epoch_csv)|estimator/[a-z_]+/[a-z_]+_options\.cpp|scenarios/core/|fuzz/)' <<<"$known" || true) ;;
-  --since) base="${2:-HEAD~1}"; files=$(changed_since "$base" | grep -Fxf <(echo "$known") || true) ;;
+  --since) base="${2:-HEAD~1}"
+           if ! git rev-parse -q --verify "$base^{commit}" >/dev/null; then
+             echo "clang_tidy.sh: no revision $base (shallow clone?): checking uncommitted changes only"
+             base=HEAD
+           fi
+           files=$(changed_since "$base" | grep -Fxf <(echo "$known") || true) ;;
   -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
   *) files=$(printf '%s\n' "$@") ;;
 esac

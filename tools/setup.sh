@@ -26,6 +26,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   rtklib python3-numpy python3-matplotlib
+  clang clang-tidy libclang-rt-14-dev
   # ROS 1 bag interop (interop/ros, GF_BUILD_ROS): rosbag C++/Python, message headers, gencpp
   # for the gnss_comm messages; Debian's rosbag headers also need the ROS 2 pluginlib deps below.
   ros-core-dev librosbag-dev python3-rosbag libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev
