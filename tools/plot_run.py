@@ -93,11 +93,11 @@ def panel_detections(ax, events, faults):
     kinds = [t for t in ["wheel_anomaly", "stationary", "gnss_lowspeed", "gnss_degraded", "reset", "initialized"]]
     for y, kind in enumerate(kinds):
         rows[kind] = y
-    still = [(e["t"], e.get("stationary", False)) for e in events if e["type"] == "motion"]
-    for t, s in still:
-        if s:
-            ax.plot([t], [rows["stationary"]], "|", color="C2", ms=8)
-    if not still:  # older runs: intervals from stationary_start / stationary_end
+    still = [e["t"] for e in events if e["type"] == "motion" and e.get("stationary", False)]
+    has_motion = any(e["type"] == "motion" for e in events)
+    if still:
+        ax.plot(still, [rows["stationary"]] * len(still), "|", color="C2", ms=8, ls="none")
+    if not has_motion:  # older runs: intervals from stationary_start / stationary_end
         t0 = None
         for e in events:
             if e["type"] == "stationary_start":
@@ -107,13 +107,19 @@ def panel_detections(ax, events, faults):
                 t0 = None
         if t0 is not None:
             ax.plot([t0, events[-1]["t"]], [rows["stationary"]] * 2, color="C2", lw=4)
-    for e in events:
-        ty = e["type"]
-        base = ty.replace("_start", "").replace("_end", "")
-        if ty == "wheel_anomaly":
-            ax.plot([e["t"]], [rows[ty]], "|", color="C3", ms=8)
-        elif base in rows and base != "stationary":
-            ax.plot([e["t"]], [rows[base]], "v" if ty.endswith("_end") else "o", color="C4", ms=5)
+    anomalies = [e["t"] for e in events if e["type"] == "wheel_anomaly"]
+    if anomalies:
+        ax.plot(anomalies, [rows["wheel_anomaly"]] * len(anomalies), "|", color="C3", ms=8, ls="none")
+    for marker, pick in [("o", lambda ty: not ty.endswith("_end")), ("v", lambda ty: ty.endswith("_end"))]:
+        xs, ys = [], []
+        for e in events:
+            ty = e["type"]
+            base = ty.replace("_start", "").replace("_end", "")
+            if base in rows and base not in ("stationary", "wheel_anomaly") and pick(ty):
+                xs.append(e["t"])
+                ys.append(rows[base])
+        if xs:
+            ax.plot(xs, ys, marker, color="C4", ms=5, ls="none")
     ax.set_yticks(range(len(kinds)))
     ax.set_yticklabels(kinds, fontsize=7)
     ax.set_ylim(-0.7, len(kinds) - 0.3)
