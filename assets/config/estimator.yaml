@@ -107,3 +107,19 @@ tracker:
   flow_back_max_px: 0.5
   ransac: true
   ransac_px: 1.0
+
+# Tightly-coupled GNSS (estimator/gnss_fusion, issue #8): used only when the run supplies
+# ephemerides (a scenario with sensors.gnss); without GNSS epochs nothing changes.
+gnss:
+  enable: true
+  antenna_in_imu_m: [-0.15, -0.02, 0.33]  # robot.xml: gnss site (-0.20 0 0.45) - imu site (-0.05 0.02 0.12)
+  elevation_mask_deg: 30.0     # paper
+  max_pr_std_m: 2.0            # reported pseudorange std above -> rejected, m
+  max_dopp_std_hz: 2.0         # reported Doppler std above -> rejected, Hz
+  min_track_count: 5           # tracked epochs below -> rejected
+  min_cn0_dbhz: 25.0           # dB-Hz
+  use_residual_check: true     # RAIM-like test against the current estimate (NLOS)
+  residual_max_m: 8.0
+  lowspeed_mps: 0.3            # mean horizontal window speed below -> no GNSS factors
+  pr_sigma_m: 0.5              # added zenith code std, m (/ sin el), on top of the reported std
+  dopp_sigma_mps: 0.05         # added zenith range-rate std, m/s (/ sin el)

@@ -48,6 +48,11 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
   fs::create_directories(dir);
   writeTum((dir / "groundtruth.tum").string(), rec.truth);
   writeTum((dir / "trajectory.tum").string(), rec.estimate);
+  // GNSS scenarios: the world frame is ENU about the geodetic origin, so the body truth is the
+  // ENU truth; trajectory_enu.tum is the estimate mapped through the GNSS anchor and yaw.
+  const bool gnss = s.sim.gnss.enabled;
+  if (gnss && !fs::exists(dir / "groundtruth_enu.tum")) writeTum((dir / "groundtruth_enu.tum").string(), rec.truth);
+  if (!rec.estimate_enu.empty()) writeTum((dir / "trajectory_enu.tum").string(), rec.estimate_enu);
   writeEvents((dir / "events.jsonl").string(), rec.events);
   writeFaultsJsonl((dir / "faults.jsonl").string(), rec.faults);
   writeFileAtomically((dir / "scenario.effective.yaml").string(),
@@ -58,6 +63,7 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
   eval::EvalResult est_eval;
   nlohmann::json metrics = accuracyMetrics(rec.truth, rec.estimate, align, &est_eval);
   metrics.update(initMetrics(rec.events));
+  if (gnss) metrics["enu"] = accuracyMetrics(rec.truth, rec.estimate_enu, eval::AlignMode::NONE);
   metrics["events"] = rec.events.size();
   if (!rec.map_metrics.is_null()) metrics.update(rec.map_metrics);
   if (!s.checks.detections.empty()) {
@@ -73,6 +79,7 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
     writeTum((dir / ("baseline_" + name + ".tum")).string(), traj);
     eval::EvalResult r;
     baselines[name] = accuracyMetrics(rec.truth, traj, align, &r);
+    if (gnss) baselines[name]["enu"] = accuracyMetrics(rec.truth, traj, eval::AlignMode::NONE);
     baseline_evals.emplace_back(name, r);
   }
   const auto checks = evaluateChecks(s.checks, metrics, baselines);

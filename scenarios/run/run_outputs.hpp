@@ -18,6 +18,7 @@ namespace gf {
 struct RunRecord {
   std::vector<StampedPose> truth;      // body ground truth
   std::vector<StampedPose> estimate;   // estimator body trajectory
+  std::vector<StampedPose> estimate_enu;  // GNSS: body in ENU about the world origin (empty without)
   std::vector<std::pair<std::string, std::vector<StampedPose>>> baselines;
   std::vector<sim::FaultEvent> faults;
   std::vector<Event> events;

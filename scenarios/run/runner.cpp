@@ -5,6 +5,9 @@
 
 #include "estimator/backend/estimator.hpp"
 #include "estimator/baselines/baseline.hpp"
+#include "estimator/baselines/gnss_baselines.hpp"
+#include "estimator/gnss/geodesy.hpp"
+#include "estimator/gnss/rinex_nav.hpp"
 #include "scenarios/core/data_paths.hpp"
 #include "scenarios/run/map_eval.hpp"
 #include "scenarios/run/progress.hpp"
@@ -19,6 +22,31 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// GNSS: the scenario's broadcast ephemerides and the world's geodetic origin (the world frame
+// is ENU about it), for the GNSS fusion and the GNSS baselines. nav is null without GNSS (and
+// for a nominal constellation, not handed over yet).
+struct GnssSetup {
+  std::shared_ptr<const gnss::NavData> nav;
+  Eigen::Vector3d origin_ecef = Eigen::Vector3d::Zero();  // m
+};
+
+GnssSetup gnssSetup(const Scenario& s) {
+  GnssSetup g;
+  const sim::GnssSimConfig& c = s.sim.gnss;
+  if (!c.enabled || c.constellation != "broadcast" || c.nav_path.empty()) return g;
+  g.nav = std::make_shared<const gnss::NavData>(gnss::readRinexNav(c.nav_path));
+  double lat = c.origin_lat_deg, lon = c.origin_lon_deg, h = c.origin_height_m;
+  if (c.truth_log && (c.truth_log->origin_lat_deg != 0 || c.truth_log->origin_lon_deg != 0))
+    lat = c.truth_log->origin_lat_deg, lon = c.truth_log->origin_lon_deg, h = c.truth_log->origin_height_m;
+  g.origin_ecef = gnss::geodeticToEcef({lat * M_PI / 180.0, lon * M_PI / 180.0, h});
+  return g;
+}
+
+Eigen::Vector3d antennaInImu(const EstimatorOptions& o) {
+  const auto& a = o.gnss.antenna_in_imu_m;
+  return Eigen::Vector3d(a[0], a[1], a[2]);
 }
 
 std::string estimatorConfigPath(const Scenario& s) {
@@ -64,12 +92,16 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
   const EstimatorOptions est_opts =
       loadEstimatorOptions(estimatorConfigPath(scenario), scenario.estimator_overrides);
   Estimator estimator(est_opts, source.calibration());
+  const GnssSetup gnss_setup = gnssSetup(scenario);
+  if (gnss_setup.nav) estimator.setGnssNavigation(gnss_setup.nav);
   std::vector<std::unique_ptr<Baseline>> baselines;
   std::vector<std::pair<std::string, std::unique_ptr<Estimator>>> variants;
   if (opts.baselines)
     for (const auto& name : scenario.baselines) {
       if (!isEstimatorVariant(name)) {
         baselines.push_back(makeBaseline(name, source.calibration()));
+        if (auto* g = dynamic_cast<GnssBaseline*>(baselines.back().get()); g && gnss_setup.nav)
+          g->setNavigation(gnss_setup.nav, gnss_setup.origin_ecef, antennaInImu(est_opts));
         continue;
       }
       auto sets = scenario.estimator_overrides;
@@ -77,6 +109,7 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
       variants.emplace_back(name, std::make_unique<Estimator>(
                                       loadEstimatorOptions(estimatorConfigPath(scenario), sets),
                                       source.calibration()));
+      if (gnss_setup.nav) variants.back().second->setGnssNavigation(gnss_setup.nav);
     }
   std::unique_ptr<sim::DatasetWriter> writer;
   if (!opts.record_dir.empty())
@@ -107,6 +140,8 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
   rec.faults = source.faults();
   rec.events = std::move(events);
   for (const auto& [t, T] : estimator.trajectory()) rec.estimate.push_back({toSec(t), T});
+  if (gnss_setup.nav)
+    for (const auto& [t, T] : estimator.trajectoryEnu(gnss_setup.origin_ecef)) rec.estimate_enu.push_back({toSec(t), T});
   for (const auto& ft : estimator.timings()) rec.timings.push_back(ft);
   // Baselines report the IMU frame; the ground truth is the body frame: T_w_b = T_w_i * T_i_b.
   const Pose T_i_b = source.calibration().T_b_i.inverse();

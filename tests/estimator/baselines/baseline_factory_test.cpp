@@ -7,7 +7,7 @@ using namespace gf;
 
 TEST(BaselineFactory, MakesEveryNamedBaseline) {
   const Calibration c;
-  ASSERT_EQ(baselineNames().size(), 3u);
+  ASSERT_EQ(baselineNames().size(), 5u);
   for (const auto& n : baselineNames()) {
     const auto b = makeBaseline(n, c);
     ASSERT_TRUE(b);
