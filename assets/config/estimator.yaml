@@ -109,9 +109,11 @@ tracker:
   ransac_px: 1.0
 
 # Tightly-coupled GNSS (estimator/gnss_fusion, issue #8): used only when the run supplies
-# ephemerides (a scenario with sensors.gnss); without GNSS epochs nothing changes.
+# ephemerides (a scenario with sensors.gnss). Off by default for now: on campus_opensky --quick
+# it gives ENU 0.67 m horizontal but ~2 m vertical RMSE, and the GNSS vertical pulls the local
+# z (local ATE 1.17 m vs 0.13 m without); enable with a config copy (enable: true).
 gnss:
-  enable: true
+  enable: false
   antenna_in_imu_m: [-0.15, -0.02, 0.33]  # robot.xml: gnss site (-0.20 0 0.45) - imu site (-0.05 0.02 0.12)
   elevation_mask_deg: 30.0     # paper
   max_pr_std_m: 2.0            # reported pseudorange std above -> rejected, m
