@@ -23,6 +23,8 @@ while [ $# -gt 0 ]; do
   shift
 done
 gf="${GF_BIN:-$here/build/bin/groundfusion}"
+# Determinism mode: the same generator (same seed) cut to S seconds.
+[ "$determinism" != 0 ] && minutes=$(echo "scale=4; $determinism / 60" | bc)
 unset DISPLAY
 mkdir -p "$out"
 
@@ -81,7 +83,7 @@ run_once() {  # $1 = run folder, $2.. = extra args; samples RSS and progress eve
 
 if [ "$determinism" != 0 ]; then
   for k in a b; do
-    run_once "$out/det_$k" --set "duration=$determinism" || { echo "soak.sh: run $k failed" >&2; exit 1; }
+    run_once "$out/det_$k" || { echo "soak.sh: run $k failed" >&2; exit 1; }
     sed -E 's/"ms":[0-9.e+-]+,?//g' "$out/det_$k/events.jsonl" >"$out/det_$k/events.noms"
   done
   same=1
@@ -108,18 +110,23 @@ except OSError:
     pass
 print("| sim minute | RSS (MB) | wall ms per frame (sim + estimator) | solver ms (mean) |")
 print("|---|---|---|---|")
+def reach(pct):  # first sample at or past pct
+    c = [x for x in S if x[1] >= pct]
+    return min(c, key=lambda x: x[0]) if c else None
 for m in [1, 10, 30]:
     if m > minutes:
         continue
-    pct = 100.0 * m * 60.0 / dur
-    near = [s for s in S if abs(s[1] - pct) <= 1.5]
-    if len(near) < 2:
+    # A window of sim time ending at minute m (the last 1 % is excluded: the run's evaluation).
+    hi_pct = min(100.0 * m * 60.0 / dur, 99.0)
+    lo_pct = max(hi_pct - 5.0, 1.0) if m > 1 else 1.0
+    hi_pct = max(hi_pct, lo_pct + 2.0)
+    a, b = reach(lo_pct), reach(hi_pct)
+    if not a or not b or b[1] <= a[1]:
         print("| %d | (not reached) | | |" % m); continue
-    lo, hi = min(near, key=lambda s: s[1]), max(near, key=lambda s: s[1])
-    per = (hi[0] - lo[0]) * 1e3 / max((hi[1] - lo[1]) * frames_per_pct, 1)
-    rss = [s[2] for s in S if abs(s[1] - pct) <= 0.5] or [near[-1][2]]
+    per = (b[0] - a[0]) * 1e3 / ((b[1] - a[1]) * frames_per_pct)
+    rss = max(x[2] for x in S if a[1] <= x[1] <= b[1])
     sv = solver.get(m - 1, [])
-    print("| %d | %.0f | %.1f | %s |" % (m, max(rss) / 1024, per, ("%.1f" % (sum(sv) / len(sv))) if sv else "-"))
+    print("| %d | %.0f | %.1f | %s |" % (m, rss / 1024, per, ("%.1f" % (sum(sv) / len(sv))) if sv else "-"))
 if S:
     print("\npeak RSS %.0f MB; wall %.0f s; run %s" % (max(s[2] for s in S) / 1024, S[-1][0],
           "completed" if ok else "FAILED (no results.json)"))
