@@ -97,7 +97,7 @@ ExportStats exportDatasetToBag(const std::string& dataset_dir, const std::string
     rosbag::Bag bag;
     bag.open(tmp, rosbag::bagmode::Write);
     bag.setCompression(static_cast<rosbag::CompressionType>(compression));
-    writeDatasetGnssNav(dataset_dir, bag, opts.topics, gnss);
+    writeDatasetGnssNav(dataset_dir, opts.nav_path, bag, opts.topics, gnss);
     writeMeasurements(reader, bag, opts, st, gnss);
     writeTruth(reader, bag, opts, st);
     st.gnss_meas = gnss.meas;

@@ -21,6 +21,7 @@ struct ExportOptions {
   std::string color_encoding = "bgr8";  // bgr8 | rgb8
   std::string compression = "none";     // none | lz4 | bz2 (bag chunk compression)
   bool write_config = true;             // write the Ground-Fusion config next to the bag
+  std::string nav_path;                 // RINEX nav file for the ephemeris topics ("" = DATASET/gnss/nav.rnx if present)
 };
 
 struct ExportStats {

@@ -39,7 +39,8 @@ std::vector<GnssEpoch> readGnssEpochs(rosbag::Bag& bag, const std::string& bag_n
   std::vector<GnssEpoch> out;
   forEachRaw<gnss_comm::GnssMeasMsg>(bag, bag_name, topics.gnss_meas,
                                      [&](const gnss_comm::GnssMeasMsg& m, const ros::Time& t) {
-                                       const TimeNs t_ns = fromRosTime(t);
+                                       // The export clamps t = 0 to rosbag's minimum (1 ns): undo that.
+                                       const TimeNs t_ns = t == ros::TIME_MIN ? 0 : fromRosTime(t);
                                        if (!out.empty() && t_ns <= out.back().t_ns)
                                          throw topicError(bag_name, topics.gnss_meas, t, "two GNSS epochs at one bag time");
                                        try {

@@ -9,7 +9,8 @@
 //   the ascending node, tgd0/tgd1 our tgd_s/tgd2_s; week / toe_tow the record's own numbering.
 // - GloEphem: tau_n = TauN (RTKLIB sign: minus the RINEX value we store), freqo the channel k.
 // - One frequency per satellite (index 0 of every per-frequency array).
-// - GnssMeasMsg has no header: the bag time of each message is the epoch's t_ns.
+// - GnssMeasMsg has no header: the bag time of each message is the epoch's t_ns (t = 0 is
+//   stored as rosbag's minimum 1 ns and read back as 0).
 #pragma once
 
 #include <gnss_comm/GnssEphemMsg.h>

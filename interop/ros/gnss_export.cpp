@@ -35,8 +35,9 @@ void writeGnssNav(const gnss::NavData& nav, rosbag::Bag& bag, const BagTopics& t
   info.present = info.present || info.ephem + info.glo_ephem > 0;
 }
 
-void writeDatasetGnssNav(const std::string& dataset_dir, rosbag::Bag& bag, const BagTopics& topics,
-                         GnssExportInfo& info) {
+void writeDatasetGnssNav(const std::string& dataset_dir, const std::string& nav_path, rosbag::Bag& bag,
+                         const BagTopics& topics, GnssExportInfo& info) {
+  if (!nav_path.empty()) return writeGnssNav(gnss::readRinexNav(nav_path), bag, topics, info);
   const std::filesystem::path nav = std::filesystem::path(dataset_dir) / "gnss" / "nav.rnx";
   if (std::filesystem::exists(nav)) writeGnssNav(gnss::readRinexNav(nav.string()), bag, topics, info);
 }

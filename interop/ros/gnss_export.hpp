@@ -27,9 +27,9 @@ constexpr double kGpsEpochUnixS = 315964800.0;
 
 /// Writes navigation data (ephemerides of systems gnss_comm numbers, iono) to the GNSS topics.
 void writeGnssNav(const gnss::NavData& nav, rosbag::Bag& bag, const BagTopics& topics, GnssExportInfo& info);
-/// Reads `dataset_dir`/gnss/nav.rnx when present and writes it (writeGnssNav).
-void writeDatasetGnssNav(const std::string& dataset_dir, rosbag::Bag& bag, const BagTopics& topics,
-                         GnssExportInfo& info);
+/// Reads `nav_path` (or, when empty, `dataset_dir`/gnss/nav.rnx if present) and writes it.
+void writeDatasetGnssNav(const std::string& dataset_dir, const std::string& nav_path, rosbag::Bag& bag,
+                         const BagTopics& topics, GnssExportInfo& info);
 /// Writes one epoch; the first one fixes gnss_local_time_diff_s.
 void writeGnssEpoch(const GnssEpoch& e, rosbag::Bag& bag, const BagTopics& topics, GnssExportInfo& info);
 

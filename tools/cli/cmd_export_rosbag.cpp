@@ -23,6 +23,8 @@ void setupExportRosbag(CLI::App& app, int& rc) {
       ->check(CLI::IsMember({"bgr8", "rgb8"}))->capture_default_str();
   cmd->add_option("--compression", opts->compression, "Bag chunk compression")
       ->check(CLI::IsMember({"none", "lz4", "bz2"}))->capture_default_str();
+  cmd->add_option("--nav", opts->nav_path, "RINEX navigation file for the ephemeris topics (default: DATASET/gnss/nav.rnx)")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--no-config", *no_config, "Do not write the Ground-Fusion configuration next to the bag");
   cmd->callback([dataset, out, opts, no_config, &rc] {
     opts->write_config = !*no_config;
