@@ -19,7 +19,8 @@ struct MapOptions {
   double edge_max_jump = 0.04;   // drop a pixel when a 4-neighbour (at the stride) differs in
                                  // depth by more than this fraction of its depth; 0 = off
   // Outlier removal.
-  int min_observations = 2;      // keyframes that must see a voxel before it is exported
+  int min_observations = 3;      // keyframes that must see a voxel before it is exported
+                                 // (3: hall1 ghosts 0.7 % vs 2.2 % at 2, completeness -1 %)
   double carve_margin_m = 0.08;  // free space: a voxel is seen through when the measured depth
   double carve_depth_ratio = 0.03;  // lies > margin + ratio * z behind it (z: voxel depth, m)
   int carve_stride = 4;          // pixel cell of the min-pooled carving depth image
