@@ -1,8 +1,12 @@
 // groundfusion spp --obs OBS --nav NAV --out POS.csv [--mask-deg 15] [--truth-ecef X,Y,Z]:
 // single-point positioning of every epoch of a RINEX observation file with broadcast
 // ephemerides; one CSV row per epoch (invalid epochs: nan values and the reason in `status`).
-// --systems GE restricts the constellations. With --truth-ecef, prints the horizontal / vertical RMS error against that position.
+// --systems GE restricts the constellations. With --truth-ecef, prints the horizontal / vertical
+// RMS error against that position; with --truth-csv (a simulated dataset's gnss/truth.csv), against
+// the true antenna position of each epoch (matched by GPS week and time of week).
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -16,6 +20,8 @@
 #include "estimator/gnss/rinex_obs.hpp"
 #include "estimator/gnss/spp.hpp"
 #include "estimator/io/atomic_file.hpp"
+#include "estimator/io/dataset_format.hpp"
+#include "sim/gnss/gnss_export.hpp"
 #include "tools/cli/commands.hpp"
 
 namespace gf::cli {
@@ -27,6 +33,7 @@ struct SppArgs {
   std::string out;
   double mask_deg = 15.0;
   std::vector<double> truth;
+  std::string truth_csv;  // gnss/truth.csv of a simulated dataset
   std::string systems = "GECJ";  // RINEX letters of the constellations to use
 };
 
@@ -54,19 +61,39 @@ std::string row(const gnss::SppResult& r) {
       v.x(), v.y(), v.z(), r.vel_valid ? r.clock_drift_mps : nan_v, r.n_excluded, r.raim_ok ? 1 : 0, r.status);
 }
 
-void printTruthStats(const std::vector<gnss::SppResult>& sols, const Eigen::Vector3d& truth) {
+// Truth position per epoch: key = GPS seconds rounded to ms.
+using TruthMap = std::map<long long, Eigen::Vector3d>;
+
+long long timeKey(double gps_s) { return std::llround(gps_s * 1e3); }
+
+TruthMap readTruthCsv(const std::string& path) {
+  dataset::CsvReader csv(path, path, sim::kGnssTruthHeader);
+  TruthMap out;
+  while (csv.next())
+    out[timeKey(gnss::fromWeekTow(static_cast<int>(csv.int64At(0)), csv.doubleAt(1)))] =
+        Eigen::Vector3d(csv.doubleAt(2), csv.doubleAt(3), csv.doubleAt(4));
+  return out;
+}
+
+// truth_at(gps_s, out) -> false when there is no truth for that epoch.
+template <class TruthAt>
+void printTruthStats(const std::vector<gnss::SppResult>& sols, const TruthAt& truth_at) {
+  std::vector<double> h;
   double h2 = 0.0, v2 = 0.0;
-  int n = 0;
   for (const auto& s : sols) {
-    if (!s.valid) continue;
+    Eigen::Vector3d truth;
+    if (!s.valid || !truth_at(s.gps_time_s, truth)) continue;
     const Eigen::Vector3d enu = gnss::ecefToEnu(s.pos_ecef_m, truth);
+    h.push_back(enu.head<2>().norm());
     h2 += enu.head<2>().squaredNorm();
     v2 += enu.z() * enu.z();
-    ++n;
   }
-  if (n == 0) return;
-  std::cout << fmt::format("vs truth: horizontal RMS {:.3f} m, vertical RMS {:.3f} m over {} epochs\n",
-                           std::sqrt(h2 / n), std::sqrt(v2 / n), n);
+  if (h.empty()) return;
+  const double n = static_cast<double>(h.size());
+  std::sort(h.begin(), h.end());
+  const double h95 = h[std::min(h.size() - 1, static_cast<std::size_t>(0.95 * n))];
+  std::cout << fmt::format("vs truth: horizontal RMS {:.3f} m (95 % {:.3f} m), vertical RMS {:.3f} m over {} epochs\n",
+                           std::sqrt(h2 / n), h95, std::sqrt(v2 / n), h.size());
 }
 
 int runSpp(const SppArgs& a) {
@@ -95,7 +122,19 @@ int runSpp(const SppArgs& a) {
   int valid = 0;
   for (const auto& s : sols) valid += s.valid ? 1 : 0;
   std::cout << fmt::format("{}: {} of {} epochs solved -> {}\n", a.obs, valid, sols.size(), a.out);
-  if (a.truth.size() == 3) printTruthStats(sols, Eigen::Vector3d(a.truth[0], a.truth[1], a.truth[2]));
+  if (a.truth.size() == 3) {
+    const Eigen::Vector3d t(a.truth[0], a.truth[1], a.truth[2]);
+    printTruthStats(sols, [&](double, Eigen::Vector3d& out) { return out = t, true; });
+  }
+  if (!a.truth_csv.empty()) {
+    const TruthMap truth = readTruthCsv(a.truth_csv);
+    printTruthStats(sols, [&](double gps_s, Eigen::Vector3d& out) {
+      const auto it = truth.find(timeKey(gps_s));
+      if (it == truth.end()) return false;
+      out = it->second;
+      return true;
+    });
+  }
   return 0;
 }
 
@@ -109,6 +148,8 @@ void setupSpp(CLI::App& app, int& rc) {
   cmd->add_option("--systems", a->systems, "constellations to use, RINEX letters (default GECJ)");
   cmd->add_option("--truth-ecef", a->truth, "known position X,Y,Z (m): print RMS errors")
       ->delimiter(',')->expected(3);
+  cmd->add_option("--truth-csv", a->truth_csv,
+                  "gnss/truth.csv of a simulated dataset: print RMS errors against it per epoch");
   cmd->callback([a, &rc] {
     try {
       rc = runSpp(*a);

@@ -135,6 +135,8 @@ std::string exportRun(const SimRun& r, const std::string& name) {
   fs::create_directories(dir);
   writeGnssObs((dir / "obs.rnx").string(), r.epochs, r.log->approx_pos_ecef_m, 1.0);
   writeGnssNav((dir / "nav.rnx").string(), *r.log);
+  writeGnssTruthCsv((dir / "truth.csv").string(), *r.log);
+  writeGnssSatellitesCsv((dir / "satellites.csv").string(), *r.log);
   return dir.string();
 }
 
