@@ -74,7 +74,9 @@ fail_min_features: 8
 use_zupt: true                 # zero-velocity factors while stationary (after init)
 zupt_glrt_threshold: 20.0      # beta
 zupt_wheel_disp_m: 0.001       # eta, m per image interval
-zupt_parallax_px: 0.5          # theta, px at focal 600
+zupt_parallax_px: 0.5          # theta, px at focal 600: MEDIAN parallax of depth-valid features
+                               # between the newest frame and the horizon start (wheel_anomaly_horizon_s);
+                               # parked robots measure 0.02-0.05 px (anomaly quick, t < 3 s)
 zupt_min_frames: 3             # consecutive stationary intervals before ZUPT starts
 zupt_vel_sigma: 0.01           # m/s
 zupt_pos_sigma: 0.002          # m, still relative pose
@@ -83,6 +85,24 @@ zupt_rot_sigma: 0.002          # rad, still relative pose
 use_wheel_anomaly: true
 wheel_anomaly_m: 0.015         # epsilon at 15 Hz (paper 0.015-0.02 m)
 wheel_anomaly_ref_dt_s: 0.0666667  # epsilon scales linearly for longer intervals, s
+# Horizon check (a steady carpet drag is invisible in one interval once ZUPT holds v = 0): the
+# IMU alone is propagated from the window frame >= horizon back (<= 4x when parked windows hold
+# merged intervals) and compared with the chained wheel poses. Flag when the horizon mismatch >
+# epsilon + excess * (T - 1/15 s) AND the newest interval's mismatch (IMU velocity propagated
+# over the horizon) > min_last. Measured on office3 quick (seed 3, 293 frames, normal drive):
+# horizon mismatch p50/p99/max 0.0034/0.011/0.012 m over T ~ 0.45 s (rate <= 0.026 m/s),
+# newest-interval mismatch p99/max 0.0028/0.0030 m -> threshold at T = 0.45 s is 0.026 m (2x the
+# max) and min_last 0.005 m (1.7x the max); a 0.15 m/s
+# drag gives 0.01 m per interval and 0.0375 m over its 0.5 s ramp.
+wheel_anomaly_horizon_s: 0.5
+# office3 normal drive needs excess >= 0.027 m/s for zero false alarms -> 0.04. When vision moves
+# (median horizon parallax >= theta) but the wheels stand still (< eta), the carpet signature,
+# 0.015 m/s and half min_last: the 0.15 m/s drag onset is then flagged 0.4-0.47 s after it starts
+# (0.03 gave 0.67 s), and mid-drag frames whose velocity estimate lags (newest-interval
+# mismatch 0.004-0.005 m, anomaly quick) are no longer missed.
+wheel_anomaly_excess_mps: 0.04
+wheel_anomaly_excess_still_mps: 0.015
+wheel_anomaly_min_last_m: 0.005
 # Moving-consistency check: mean reprojection residual of a landmark's predicted observations
 # > dynamic_reproj_px (px at focal 600) or 3-D error > dynamic_err3d_m -> dynamic, removed
 use_consistency_check: true
@@ -96,9 +116,14 @@ depth_min_parallax_deg: 3.0    # triangulation angle needed, deg
 # Wheel-dynamic init: moving with too few features (or visual init failing) -> wheel + gyro
 use_wheel_dynamic_init: true
 init_wheel_min_frames: 5
-init_wheel_max_features: 20    # mean features per frame below -> too few for vision
+init_wheel_max_features: 20    # mean depth-valid features per frame below -> too few for vision
 init_wheel_timeout_s: 3.0      # or visual init still failing after this long, s
 init_wheel_min_dist_m: 0.05    # wheel distance over the window, m
+# Init-mode decision (#7): features are counted only with a valid camera depth (a covered or
+# black lens still yields static fixed-pattern corners without depth); aggressive motion is a
+# median |gyro| over the window above gamma (rad/s: blur depends on the physical rate; the GLRT
+# is in IMU-noise units). Measured: office3 start ~0.05 rad/s, motionblur3 1.5 rad/s turns.
+init_aggressive_gyr_radps: 1.0
 
 tracker:
   max_features: 150

@@ -251,6 +251,13 @@ void Estimator::afterFeatures(std::unique_ptr<Frame> f, const FrameFeatures& ff,
   if (n >= 3)
     kd = decideKeyframe(fm_, window_[n - 3].id, window_[n - 2].id, continued,
                         window_.back().n_features - continued, opt_);
+  // Parked (ZUPT): keep a window frame every anomaly horizon, else the still frames merge
+  // into one long interval and the wheel-anomaly / visual votes lose their horizon.
+  if (n >= 3 && !kd.keyframe && window_[n - 2].zero_velocity &&
+      toSec(window_[n - 2].t_ns - window_[n - 3].t_ns) >= opt_.wheel_anomaly_horizon_s) {
+    kd.keyframe = true;
+    kd.reason = "parked";
+  }
   if (n >= 2) window_[n - 2].keyframe = kd.keyframe;
   if (initialized_ && kd.keyframe && n >= 2)
     emit(window_[n - 2].t_ns, "keyframe",

@@ -1,12 +1,14 @@
 // Estimator corner-case steps: wheel-dynamic initialization and the per-frame monitors of the
 // newest interval (wheel anomaly, motion classifier -> ZUPT flags). The monitors only set flags
 // on the frames; problem_builder / marginalizer turn them into factors (or drop factors).
+#include <algorithm>
 #include <cmath>
 
 #include "estimator/backend/estimator.hpp"
 #include "estimator/init/wheel_dynamic_init.hpp"
 #include "estimator/monitors/consistency_check.hpp"
 #include "estimator/monitors/depth_validation.hpp"
+#include "estimator/monitors/visual_evidence.hpp"
 #include "estimator/monitors/wheel_anomaly.hpp"
 
 namespace gf {
@@ -16,38 +18,135 @@ void Estimator::dropWheel(Frame& f) {
   f.wheel_dropped = true;
 }
 
+namespace {
+
+// Start of the monitors' horizon: the newest window frame at least horizon_s before the newest
+// one (the window may hold a long merged interval while parked: never more than 4 horizon_s
+// back, never the newest itself).
+std::size_t horizonFrame(const Window& w, double horizon_s) {
+  const std::size_t n = w.size();
+  std::size_t a = n - 2;
+  while (a >= 1 && toSec(w.back().t_ns - w[a].t_ns) < horizon_s &&
+         toSec(w.back().t_ns - w[a - 1].t_ns) <= 4 * horizon_s)
+    --a;
+  return a;
+}
+
+// Intervals a+1..n-1 of the anomaly horizon, oldest first. wheel_of(k) gives the wheel relative
+// pose of frame k's interval (false when there is none: the horizon then starts after it).
+template <class WheelOf>
+std::size_t horizonIntervals(const Window& w, std::size_t a, WheelOf wheel_of,
+                             std::vector<AnomalyInterval>* iv) {
+  std::vector<AnomalyInterval> rev;
+  std::size_t k = w.size() - 1;
+  for (; k > a; --k) {
+    AnomalyInterval x;
+    x.imu = w[k].imu.get();
+    if (!x.imu || x.imu->sumDt() <= 0 || !wheel_of(k, &x.wheel_delta)) break;
+    rev.push_back(x);
+  }
+  iv->assign(rev.rbegin(), rev.rend());
+  return k;
+}
+
+WheelAnomalyHorizonOptions horizonOptions(const EstimatorOptions& opt, bool carpet_like) {
+  WheelAnomalyHorizonOptions o;
+  o.threshold_m = opt.wheel_anomaly_m;
+  o.ref_interval_s = opt.wheel_anomaly_ref_dt_s;
+  o.excess_mps = carpet_like ? opt.wheel_anomaly_excess_still_mps : opt.wheel_anomaly_excess_mps;
+  o.min_last_m = carpet_like ? 0.5 * opt.wheel_anomaly_min_last_m : opt.wheel_anomaly_min_last_m;
+  return o;
+}
+
+nlohmann::json anomalyStats(const WheelAnomalyHorizonCheck& h) {
+  return {{"anomaly_last_m", h.last.diff_m}, {"anomaly_last_thr_m", h.last.threshold_m},
+          {"anomaly_horizon_m", h.horizon_diff_m}, {"anomaly_horizon_thr_m", h.horizon_threshold_m},
+          {"anomaly_horizon_s", h.horizon_s}};
+}
+
+nlohmann::json anomalyEvent(const WheelAnomalyHorizonCheck& h, double dt_s) {
+  const bool by_horizon = !h.last.anomaly;
+  return {{"value", by_horizon ? h.horizon_diff_m : h.last.diff_m},
+          {"threshold", by_horizon ? h.horizon_threshold_m : h.last.threshold_m},
+          {"by", by_horizon ? "horizon" : "interval"}, {"dt_s", dt_s}, {"horizon_s", h.horizon_s},
+          {"wheel_m", h.last.dp_wheel.norm()}, {"imu_m", h.last.dp_imu.norm()}};
+}
+
+void dropWheelOf(Frame& f) {
+  f.wheel.reset();
+  f.wheel_dropped = true;
+}
+
+// Wheel anomaly of the newest interval (horizon check): drops the flagged wheel factors, fills
+// *stats (per-frame statistics) and, when flagged, *event. Returns whether it was flagged.
+template <class WheelOf>
+bool anomalyStep(Window& w, const EstimatorOptions& opt, const Eigen::Vector3d& g_w, const Pose& T_i_o,
+                 bool carpet_like, WheelOf wheel_of, nlohmann::json* stats, nlohmann::json* event) {
+  const std::size_t n = w.size();
+  std::vector<AnomalyInterval> iv;
+  const std::size_t a = horizonIntervals(w, horizonFrame(w, opt.wheel_anomaly_horizon_s), wheel_of, &iv);
+  if (iv.empty()) return false;
+  const WheelAnomalyHorizonCheck h =
+      checkWheelAnomalyHorizon(w[a].T_w_i().q, w[a].v(), g_w, iv, T_i_o, horizonOptions(opt, carpet_like));
+  *stats = anomalyStats(h);
+  if (!h.anomaly) return false;
+  *event = anomalyEvent(h, w.back().imu->sumDt());
+  dropWheelOf(w.back());
+  // Found over the horizon only: the body moved while the wheels did not (carpet pull), so
+  // the horizon's intervals were not still whatever the 2-of-3 vote said then.
+  if (!h.last.anomaly)
+    for (std::size_t k = a + 1; k < n; ++k) {
+      w[k].zero_velocity = w[k].still_interval = false;
+      if (w[k].wheel) dropWheelOf(w[k]);
+    }
+  return true;
+}
+
+}  // namespace
+
 void Estimator::monitorNewest() {
   const std::size_t n = window_.size();
   if (n < 2) return;
   Frame& i = window_[n - 2];
   Frame& j = window_.back();
-  if (opt_.use_wheel_anomaly && j.wheel && j.imu) {
-    WheelAnomalyOptions wo;
-    wo.threshold_m = opt_.wheel_anomaly_m;
-    wo.ref_interval_s = opt_.wheel_anomaly_ref_dt_s;
-    const WheelAnomalyCheck c =
-        checkWheelAnomaly(i.T_w_i().q, i.v(), ctx_.g_w, *j.imu, *j.wheel, calib_.T_i_o, wo);
-    if (c.anomaly) {
-      emit(j.t_ns, "wheel_anomaly",
-           {{"value", c.diff_m}, {"threshold", c.threshold_m}, {"dt_s", j.imu->sumDt()},
-            {"wheel_m", c.dp_wheel.norm()}, {"imu_m", c.dp_imu.norm()}});
-      dropWheel(j);
-    }
-  }
+  nlohmann::json stats = nlohmann::json::object(), ev;
+  auto wheel_of = [this](std::size_t k, Pose* delta) {
+    const Frame& f = window_[k];
+    std::shared_ptr<WheelPreintegration> w = f.wheel;
+    if (!w) w = makeWheel(f.wheel_raw, f.imu_raw, window_[k - 1].bg());
+    if (w) *delta = Pose(w->deltaQ(), w->deltaP());
+    return w != nullptr;
+  };
+  // Visual evidence over the monitors' horizon (slow drags move < 0.5 px per frame).
+  const Frame& h = window_[horizonFrame(window_, opt_.wheel_anomaly_horizon_s)];
+  const ParallaxStats par = visualParallax(fm_, h.id, j.id, opt_.min_depth_m, opt_.max_depth_m);
+  // Vision sees motion while the wheels stand still: the carpet signature, checked tighter.
+  const bool carpet_like = par.n >= motion_opt_.min_parallax_features &&
+                           par.median_px >= motion_opt_.parallax_px &&
+                           wheelDisplacement(j.wheel_raw) < motion_opt_.wheel_disp_m;
+  const bool anomaly = opt_.use_wheel_anomaly && j.wheel && j.imu &&
+                       anomalyStep(window_, opt_, ctx_.g_w, calib_.T_i_o, carpet_like, wheel_of, &stats, &ev);
+  if (anomaly) emit(j.t_ns, "wheel_anomaly", ev);
   if (!opt_.use_zupt) return;
-  int common = 0;
-  const double par = 600.0 * fm_.meanParallax(i.id, j.id, &common);
-  const MotionVotes m = classifyMotion(j.imu_raw, i.bg(), j.wheel_raw, par, common, motion_opt_);
+  // A wheel flagged anomalous has no say in the stillness vote (ZUPT never overrides the
+  // anomaly): IMU and vision decide, both must agree.
+  static const std::vector<WheelSample> kNoWheel;
+  const MotionVotes m = classifyMotion(j.imu_raw, i.bg(), anomaly ? kNoWheel : j.wheel_raw,
+                                       par.median_px, par.n, motion_opt_);
   // Debounce: enter after zupt_min_frames consecutive still intervals, leave at the first
   // moving one (a false ZUPT on a slowly moving robot costs more than a late one).
   still_count_ = m.stationary ? still_count_ + 1 : 0;
   const bool state = m.stationary && (stationary_ || still_count_ >= opt_.zupt_min_frames);
+  nlohmann::json d = m.toJson();
   if (state != stationary_) {
     stationary_ = state;
-    nlohmann::json d = m.toJson();
     d["consecutive"] = still_count_;
     emit(j.t_ns, stationary_ ? "stationary_start" : "stationary_end", d);
   }
+  d.update(stats);
+  d["wheel_anomaly"] = anomaly;
+  d["stationary"] = stationary_;
+  emit(j.t_ns, "motion", d);
   j.zero_velocity = j.still_interval = stationary_;
   // Wheels turning while IMU and vision say still (suspended / lifted robot): the wheel lies.
   if (stationary_ && m.has_wheel && !m.wheel_still && j.wheel) dropWheel(j);
@@ -91,12 +190,24 @@ bool Estimator::tryWheelDynamic() {
   if (!opt_.use_wheel_dynamic_init || !opt_.use_wheel) return false;
   const std::size_t n = window_.size();
   if (static_cast<int>(n) < opt_.init_wheel_min_frames) return false;
+  // Feature availability: observations with a valid camera depth (RGB-D usable), mean per frame.
   double feats = 0;
-  for (std::size_t k = 0; k < n; ++k) feats += window_[k].n_features;
+  for (std::size_t k = 0; k < n; ++k)
+    feats += usableFeatures(fm_, window_[k].id, opt_.min_depth_m, opt_.max_depth_m);
   feats /= static_cast<double>(n);
+  // Motion state: aggressive when the median angular rate over the window exceeds gamma (in
+  // rad/s, not in GLRT units: blur and KLT failure depend on the physical rate, while the GLRT
+  // scales with the IMU's noise and calls any turn "aggressive" on a precise IMU).
+  std::vector<double> g;
+  for (std::size_t k = 1; k < n; ++k)
+    for (const ImuSample& s : window_[k].imu_raw) g.push_back(s.gyro.norm());
+  if (g.empty()) return false;
+  std::nth_element(g.begin(), g.begin() + static_cast<std::ptrdiff_t>(g.size() / 2), g.end());
+  const double gyr = g[g.size() / 2];
   const double waited = toSec(window_.back().t_ns - init_start_ns_);
   const bool few = feats < opt_.init_wheel_max_features;
-  if (!few && waited < opt_.init_wheel_timeout_s) return false;
+  const bool aggressive = gyr > opt_.init_aggressive_gyr_radps;
+  if (!few && !aggressive && waited < opt_.init_wheel_timeout_s) return false;
   std::vector<WheelInitInterval> iv;
   for (std::size_t k = 1; k < n; ++k) iv.push_back({window_[k].imu_raw, window_[k].wheel_raw});
   WheelDynamicInitOptions wo;
@@ -117,7 +228,8 @@ bool Estimator::tryWheelDynamic() {
   initialized_ = true;
   emit(window_.back().t_ns, "initialized",
        {{"mode", "wheel_dynamic"}, {"time_s", toSec(window_.back().t_ns - init_start_ns_)},
-        {"reason", few ? "few_features" : "visual_timeout"}, {"mean_features", feats},
+        {"reason", aggressive ? "aggressive_motion" : few ? "few_features" : "visual_timeout"},
+        {"mean_usable_features", feats}, {"gyr_median_radps", gyr},
         {"distance_m", r.distance_m}, {"tilt_deg", r.tilt_deg}, {"gravity_norm", r.gravity_norm},
         {"bg", {r.bg.x(), r.bg.y(), r.bg.z()}}});
   return true;

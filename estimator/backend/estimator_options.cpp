@@ -20,11 +20,11 @@ namespace {
   X(init_visual_min_frames) X(init_min_depth_points) X(fail_max_ba) X(fail_max_bg)           \
   X(fail_max_jump_m) X(fail_min_features) X(use_zupt) X(zupt_glrt_threshold)                \
   X(zupt_wheel_disp_m) X(zupt_parallax_px) X(zupt_min_frames) X(zupt_vel_sigma) X(zupt_pos_sigma)               \
-  X(zupt_rot_sigma) X(use_wheel_anomaly) X(wheel_anomaly_m) X(wheel_anomaly_ref_dt_s)        \
+  X(zupt_rot_sigma) X(use_wheel_anomaly) X(wheel_anomaly_m) X(wheel_anomaly_ref_dt_s) X(wheel_anomaly_horizon_s) X(wheel_anomaly_excess_mps) X(wheel_anomaly_excess_still_mps) X(wheel_anomaly_min_last_m)        \
   X(use_consistency_check) X(dynamic_reproj_px) X(dynamic_err3d_m) X(use_depth_validation)   \
   X(depth_agree_sigmas) X(depth_min_parallax_deg)                                            \
   X(use_wheel_dynamic_init) X(init_wheel_min_frames) X(init_wheel_max_features)              \
-  X(init_wheel_timeout_s) X(init_wheel_min_dist_m)
+  X(init_wheel_timeout_s) X(init_wheel_min_dist_m) X(init_aggressive_gyr_radps)
 
 nlohmann::json trackerJson(const TrackerOptions& t) {
   nlohmann::json j;

@@ -78,6 +78,11 @@ struct EstimatorOptions {
   bool use_wheel_anomaly = true;
   double wheel_anomaly_m = 0.015;      // epsilon, m at the reference interval
   double wheel_anomaly_ref_dt_s = 0.0666667;  // reference interval (15 Hz), s; scales epsilon
+  double wheel_anomaly_horizon_s = 0.5;       // IMU-only propagation horizon of the check, s
+  double wheel_anomaly_excess_mps = 0.04;     // allowed mean velocity mismatch over it, m/s
+  double wheel_anomaly_excess_still_mps = 0.015;  // the same while vision sees motion and the
+                                                  // wheels stand still (carpet signature), m/s
+  double wheel_anomaly_min_last_m = 0.005;    // newest-interval mismatch needed, m per 15 Hz
   // Moving-consistency check: landmarks whose predicted observations disagree -> dynamic.
   bool use_consistency_check = true;
   double dynamic_reproj_px = 10.0;     // mean reprojection residual, px at focal 600
@@ -92,6 +97,8 @@ struct EstimatorOptions {
   int init_wheel_max_features = 20;    // mean features per frame below -> too few for vision
   double init_wheel_timeout_s = 3.0;   // or: visual init still failing after this long, s
   double init_wheel_min_dist_m = 0.05; // wheel distance over the window needed, m
+  double init_aggressive_gyr_radps = 1.0;  // median |gyro| over the window above -> aggressive
+                                           // motion -> wheel-dynamic init (blur), rad/s
   // --- front-end ---
   TrackerOptions tracker;
   // --- GNSS fusion (estimator/gnss_fusion), YAML map `gnss` ---

@@ -10,6 +10,7 @@
 #include "estimator/gnss_fusion/gnss_fusion.hpp"
 #include "estimator/init/stationary_init.hpp"
 #include "estimator/init/visual_init.hpp"
+#include "estimator/monitors/visual_evidence.hpp"
 
 namespace gf {
 
@@ -23,34 +24,58 @@ bool Estimator::tryInitialize() {
   // A camera that sees no parallax cannot observe velocity or gravity: no visual init from it
   // (the stationary vote may only lag, e.g. behind an IMU transient in the window).
   if (camera_still) return tryWheelDynamic();
-  return tryVisual() || tryWheelDynamic();
+  // Wheel-dynamic first: it only fires for aggressive motion, too few usable features, or a
+  // visual init that keeps failing (estimator_monitors.cpp).
+  return tryWheelDynamic() || tryVisual();
 }
 
 bool Estimator::tryStationary(bool* still, bool* camera_still) {
-  std::vector<ImuSample> imu;
-  std::vector<WheelSample> wheel;
-  for (std::size_t k = 1; k < window_.size(); ++k) {
-    imu.insert(imu.end(), window_[k].imu_raw.begin(), window_[k].imu_raw.end());
-    wheel.insert(wheel.end(), window_[k].wheel_raw.begin(), window_[k].wheel_raw.end());
+  // Judge the trailing init_still_time_s of the window only: a transient at the start (e.g. the
+  // robot being lifted or put down) must not veto a robot that has been still since. Still over
+  // the trailing half only: wait (*still = true) for the full span.
+  std::size_t k0 = 0;
+  StillnessStats s;
+  double par = 0;
+  auto judge = [&](double span) {
+    k0 = window_.size() - 1;
+    while (k0 > 1 && toSec(window_.back().t_ns - window_[k0 - 1].t_ns) < span) --k0;
+    std::vector<ImuSample> imu;
+    std::vector<WheelSample> wheel;
+    for (std::size_t k = k0; k < window_.size(); ++k) {
+      imu.insert(imu.end(), window_[k].imu_raw.begin(), window_[k].imu_raw.end());
+      wheel.insert(wheel.end(), window_[k].wheel_raw.begin(), window_[k].wheel_raw.end());
+    }
+    if (imu.size() < 10) return std::vector<ImuSample>{};
+    s = stillnessStats(imu, wheel);
+    // Median parallax of depth-valid features (estimator/monitors/visual_evidence.hpp).
+    const ParallaxStats ps = visualParallax(fm_, window_[k0 - 1].id, window_.back().id, opt_.min_depth_m, opt_.max_depth_m);
+    par = ps.median_px;
+    int votes = imuStill(s, imu_noise_.acc_n, imu_noise_.gyr_n, calib_.imu_rate_hz, opt_.init_still_acc_std,
+                         opt_.init_still_gyr_std, opt_.init_still_gyr_max), avail = 1;
+    if (!wheel.empty()) {
+      ++avail;
+      votes += s.wheel_speed < opt_.init_still_wheel_mps;
+    }
+    *camera_still = ps.n >= 10 && par < opt_.init_still_parallax_px;
+    if (ps.n >= 10) {
+      ++avail;
+      votes += *camera_still;
+    }
+    *still = votes >= std::min(2, avail);
+    return imu;
+  };
+  if (judge(0.5 * opt_.init_still_time_s).empty() || !*still) return false;
+  const std::vector<ImuSample> imu = judge(opt_.init_still_time_s);
+  if (imu.empty() || !*still || s.duration_s < opt_.init_still_time_s) {
+    *still = true;  // still lately: wait
+    return false;
   }
-  if (imu.size() < 10) return false;
-  const StillnessStats s = stillnessStats(imu, wheel);
-  int common = 0;
-  const double par = 600.0 * fm_.meanParallax(window_.front().id, window_.back().id, &common);
-  int votes = 0, avail = 1;
-  votes += imuStill(s, imu_noise_.acc_n, imu_noise_.gyr_n, calib_.imu_rate_hz, opt_.init_still_acc_std,
-                    opt_.init_still_gyr_std, opt_.init_still_gyr_max);
-  if (!wheel.empty()) {
-    ++avail;
-    votes += s.wheel_speed < opt_.init_still_wheel_mps;
+  while (window_.size() > 1 && window_[0].t_ns < window_[k0 - 1].t_ns) {  // drop the transient
+    fm_.removeFrame(window_.front().id, window_.cameraPoses(calib_.T_i_c));
+    window_.take(0);
   }
-  *camera_still = common >= 10 && par < opt_.init_still_parallax_px;
-  if (common >= 10) {
-    ++avail;
-    votes += *camera_still;
-  }
-  *still = votes >= std::min(2, avail);
-  if (!*still || s.duration_s < opt_.init_still_time_s) return false;
+  window_.front().imu.reset();
+  window_.front().wheel.reset();
   const StationaryInit si = stationaryInit(imu);
   for (std::size_t k = 0; k < window_.size(); ++k) {
     Frame& f = window_[k];

@@ -5,6 +5,8 @@
 // Both translations are of the IMU frame, expressed in the IMU frame at the previous image.
 #pragma once
 
+#include <vector>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -34,5 +36,42 @@ WheelAnomalyCheck checkWheelAnomaly(const Eigen::Quaterniond& q_w_i, const Eigen
                                     const Eigen::Vector3d& g_w, const ImuPreintegration& imu,
                                     const WheelPreintegration& wheel, const Pose& T_i_o,
                                     const WheelAnomalyOptions& o);
+
+// Horizon check. A steady drag (carpet pull at constant speed) is invisible to one interval
+// when the velocity estimate is already wrong (held at 0 by ZUPT): the IMU then predicts ~0 as
+// well. Propagating the IMU alone from an older frame whose velocity was right (e.g. parked
+// before the pull) integrates the pull's acceleration: the mismatch over the horizon grows as
+// the drag goes on. Flagged when
+//   last_diff > threshold_m                                   (the paper's per-frame rule), or
+//   horizon_diff > threshold_m + excess_mps (T - ref_interval_s)  and
+//   last_diff > min_last_m (dt / ref_interval_s)
+// where last_diff is the newest interval's mismatch with the IMU velocity propagated over the
+// horizon (so a mismatch that ended earlier in the horizon no longer flags new frames).
+struct WheelAnomalyHorizonOptions {
+  double threshold_m = 0.015;         // epsilon for one reference interval, m
+  double ref_interval_s = 1.0 / 15;   // s
+  double excess_mps = 0.015;          // allowed mean velocity mismatch over the horizon, m/s
+  double min_last_m = 0.005;          // newest-interval mismatch needed, m per ref interval
+};
+
+/// One interval of the horizon: IMU preintegration and wheel relative pose T_o(k-1)_o(k).
+struct AnomalyInterval {
+  const ImuPreintegration* imu = nullptr;
+  Pose wheel_delta;
+};
+
+struct WheelAnomalyHorizonCheck {
+  WheelAnomalyCheck last;     // newest interval (IMU velocity propagated over the horizon)
+  double horizon_diff_m = 0;  // |dp_wheel - dp_imu| over the whole horizon, m
+  double horizon_threshold_m = 0;
+  double horizon_s = 0;       // s
+  bool anomaly = false;
+};
+
+/// q_w_i, v_w: IMU attitude and velocity at the horizon start; intervals oldest first (>= 1).
+WheelAnomalyHorizonCheck checkWheelAnomalyHorizon(const Eigen::Quaterniond& q_w_i,
+                                                  const Eigen::Vector3d& v_w, const Eigen::Vector3d& g_w,
+                                                  const std::vector<AnomalyInterval>& intervals,
+                                                  const Pose& T_i_o, const WheelAnomalyHorizonOptions& o);
 
 }  // namespace gf

@@ -1,6 +1,7 @@
 #include "estimator/monitors/wheel_anomaly.hpp"
 
 #include <cstdio>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -49,6 +50,58 @@ TEST(WheelAnomaly, ThresholdScalesWithLongerIntervals) {
   const WheelAnomalyCheck c = straight(0.5, 0.65, 2, T_i_o);
   EXPECT_NEAR(c.threshold_m, 0.03, 1e-6);
   EXPECT_NEAR(c.diff_m, 0.02, 1e-6);
+  EXPECT_FALSE(c.anomaly);
+}
+
+
+// Horizon check: a drag accelerating the body at 0.3 m/s^2 from rest under still wheels (carpet
+// pull onset) is invisible per interval (< 0.015 m) but flagged over the horizon; the same
+// motion reported by the wheels is not.
+struct DragHorizon {
+  std::vector<ImuPreintegration> imu;
+  std::vector<AnomalyInterval> iv;
+};
+
+DragHorizon drag(int n_intervals, double acc, bool wheel_follows) {
+  DragHorizon d;
+  const Eigen::Vector3d f(acc, 0, 9.81), w0 = Eigen::Vector3d::Zero();
+  const double dt = 1.0 / 15, h = dt / 13;
+  d.imu.reserve(n_intervals);
+  for (int k = 0; k < n_intervals; ++k) {
+    d.imu.emplace_back(f, w0, w0, w0, ImuNoise{});
+    for (int s = 0; s < 13; ++s) d.imu.back().push(h, f, w0);
+  }
+  for (int k = 0; k < n_intervals; ++k) {
+    AnomalyInterval x;
+    x.imu = &d.imu[k];
+    const double v0 = acc * k * dt;
+    if (wheel_follows) x.wheel_delta.p = Eigen::Vector3d(v0 * dt + 0.5 * acc * dt * dt, 0, 0);
+    d.iv.push_back(x);
+  }
+  return d;
+}
+
+TEST(WheelAnomaly, HorizonFlagsADragThatNoSingleIntervalShows) {
+  const Pose T_i_o;
+  const Eigen::Vector3d g(0, 0, -9.81), v0 = Eigen::Vector3d::Zero();
+  const Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  WheelAnomalyHorizonOptions o;  // excess 0.015 m/s (carpet signature)
+  const DragHorizon stuck = drag(8, 0.3, false), ok = drag(8, 0.3, true);
+  const WheelAnomalyHorizonCheck a = checkWheelAnomalyHorizon(q, v0, g, stuck.iv, T_i_o, o);
+  const WheelAnomalyHorizonCheck b = checkWheelAnomalyHorizon(q, v0, g, ok.iv, T_i_o, o);
+  std::printf("drag horizon %.3f s: mismatch %.4f m (thr %.4f m), newest interval %.4f m; consistent %.5f m\n",
+              a.horizon_s, a.horizon_diff_m, a.horizon_threshold_m, a.last.diff_m, b.horizon_diff_m);
+  EXPECT_NEAR(a.horizon_diff_m, 0.5 * 0.3 * a.horizon_s * a.horizon_s, 1e-3);
+  EXPECT_FALSE(a.last.anomaly);  // one interval alone stays below epsilon
+  EXPECT_TRUE(a.anomaly);
+  EXPECT_LT(b.horizon_diff_m, 1e-3);
+  EXPECT_FALSE(b.anomaly);
+  // A mismatch that ended earlier in the horizon (velocity right again) does not flag: the
+  // wheels now agree with the IMU-propagated velocity over the newest interval.
+  DragHorizon ended = drag(8, 0.3, true);
+  ended.iv[0].wheel_delta.p.x() += 0.04;  // slip 0.04 m in the oldest interval only
+  const WheelAnomalyHorizonCheck c = checkWheelAnomalyHorizon(q, v0, g, ended.iv, T_i_o, o);
+  EXPECT_GT(c.horizon_diff_m, c.horizon_threshold_m);
   EXPECT_FALSE(c.anomaly);
 }
 
