@@ -7,9 +7,6 @@ description: >
 world: office
 duration: 30
 seed: 12
-gating: false
-gating_reason: >
-  quick run (seed 12): ATE 0.457 m > 0.10 m; wheel_anomaly recall 0.00 (never fired during the pull). The IMU + wheel stillness votes call the steadily dragged robot stationary, so ZUPT holds it in place instead of the anomaly check dropping the wheel factor.
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   commands:
@@ -17,6 +14,8 @@ route:
     - {start: 24, end: 30, v: 0.3, omega: 0.0}
 faults:
   - {type: carpet_pull, start: 3, end: 23, speed: 0.15}
+# Measured (seed 12): quick ATE 0.046 m, wheel_anomaly recall 0.94, latency 0.47 s (no anomaly
+# detection 0.47 m); full ATE 0.046 m, recall 0.98, latency 0.47 s (without: 0.87 m).
 estimator:
   baselines: [wheel_odometry, no_anomaly_detection]
 checks:

@@ -8,7 +8,7 @@ duration: 60
 seed: 4
 gating: false
 gating_reason: >
-  quick run (seed 4): wheel_dynamic init only at 3.0 s (visual-init timeout; bound 1.5 s) and ATE 0.42 m > 0.15 m (ESKF 0.022 m): the wheel-dynamic initial state is not accurate enough yet.
+  quick run (seed 4): wheel_dynamic init at 0.4 s now (bound 1.5 s met; was 3.0 s: the covered lens yields static fixed-pattern corners without depth, now not counted as features nor as a "still" visual vote), but ATE 0.182 m > 0.15 m and the ESKF gives 0.022 m: the error builds after the occlusion ends (visual factors rejoining), not at init.
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   waypoints:

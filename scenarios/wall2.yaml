@@ -8,7 +8,7 @@ duration: 90
 seed: 6
 gating: false
 gating_reason: >
-  quick run (seed 6): wheel_dynamic init at 3.0 s (> 1.5 s) and ATE 0.158 m > 0.12 m, worse than wheel odometry (0.015 m).
+  quick run (seed 6): wheel_dynamic init at 0.53 s (bound 1.5 s met) and ATE 0.103 m (bound 0.12 m met), but wheel odometry alone gives 0.015 m on the straight textureless corridor (must_beat wheel_odometry kept: the paper's per-sequence baseline table is not in DESIGN.md, so whether the paper beat wheel odometry on Wall2 is not established here).
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   waypoints:
