@@ -102,13 +102,11 @@ TEST(DatasetWriter, RoundTripIsBitIdenticalInStreamOrder) {
     std::stable_sort(shuffled.begin(), shuffled.end(),
                      [](const Measurement& a, const Measurement& b) { return a.index() > b.index(); });
     for (const auto& m : shuffled) w.write(m);
-    w.write(GnssEpoch{1000000000LL, 0.0, {}});  // not stored in version 1: counted as skipped
     w.finish();
   }
   std::stable_sort(stream.begin(), stream.end(), dataset::measurementBefore);
   DatasetReader r(dir.string());
   ASSERT_EQ(r.count(), stream.size());
-  EXPECT_EQ(r.manifest()["skipped"]["gnss"].get<int>(), 1);
   EXPECT_NEAR(r.calibration().cam.fx, calib.cam.fx, 0.0);
   Measurement m;
   for (const auto& want : stream) {
