@@ -164,8 +164,9 @@ void parseChecks(StrictMap m, Checks& out) {
       d.require("truth", spec.truth);
       d.require("event", spec.event);
       const auto& known = knownFaultTypes();
-      if (spec.truth != "stationary" && std::find(known.begin(), known.end(), spec.truth) == known.end())
-        d.fail(l[i]["truth"], "key 'checks.detections[" + std::to_string(i) + "].truth': expected a fault type or 'stationary'");
+      const bool label = spec.truth == "stationary" || spec.truth == "wheel_invalid" || spec.truth == "camera_degraded";
+      if (!label && std::find(known.begin(), known.end(), spec.truth) == known.end())
+        d.fail(l[i]["truth"], "key 'checks.detections[" + std::to_string(i) + "].truth': expected a fault type, 'stationary', 'wheel_invalid' or 'camera_degraded'");
       d.getInRange("recall_min", spec.recall_min, 0.0, 1.0);
       d.getInRange("precision_min", spec.precision_min, 0.0, 1.0);
       d.getInRange("latency_max_s", spec.latency_max_s, 0.0, 1e6);

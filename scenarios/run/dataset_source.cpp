@@ -1,3 +1,5 @@
+#include <filesystem>
+
 #include "estimator/io/dataset_reader.hpp"
 #include "scenarios/run/source.hpp"
 
@@ -7,6 +9,8 @@ namespace {
 class DatasetSource : public MeasurementSource {
  public:
   explicit DatasetSource(const std::string& dir) : reader_(dir), total_(reader_.count()) {
+    const std::filesystem::path labels = std::filesystem::path(dir) / "labels.csv";
+    if (std::filesystem::exists(labels)) labels_ = labels.string();
     const std::string gt = reader_.groundTruthPath();
     if (!gt.empty()) truth_ = readTum(gt);
     for (const auto& f : reader_.faults()) faults_.push_back({f.type, f.start_s, f.end_s});
@@ -22,12 +26,14 @@ class DatasetSource : public MeasurementSource {
   std::vector<StampedPose> truth() const override { return truth_; }
   std::vector<sim::FaultEvent> faults() const override { return faults_; }
   double progress() const override { return total_ ? double(delivered_) / double(total_) : 1.0; }
+  std::string labelsPath() const override { return labels_; }
 
  private:
   DatasetReader reader_;
   std::size_t total_ = 0, delivered_ = 0;
   std::vector<StampedPose> truth_;
   std::vector<sim::FaultEvent> faults_;
+  std::string labels_;  // empty: the dataset has no labels.csv
 };
 
 }  // namespace

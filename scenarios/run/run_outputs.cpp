@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "estimator/io/atomic_file.hpp"
+#include "estimator/io/strict_yaml.hpp"
 #include "scenarios/report/report.hpp"
 #include "scenarios/report/timeline_plot.hpp"
 #include "scenarios/run/checks.hpp"
@@ -41,6 +42,15 @@ nlohmann::json timingJson(const RunRecord& rec) {
           {"frontend_ms_p50", percentile(front, 50)}, {"solve_ms_p50", percentile(solve, 50)}};
 }
 
+/// Truth windows of a detection check: labels.csv for label truths, else the fault timeline or
+/// ground-truth stillness. A label truth without labels is an input error.
+std::vector<std::pair<double, double>> detectionTruth(const std::string& truth, const RunRecord& rec) {
+  if (!isLabelTruth(truth)) return truthWindows(truth, rec.faults, rec.truth);
+  if (rec.labels.empty())
+    throw InputError("detection truth '" + truth + "' needs labels.csv (a live sim run or a dataset with labels)");
+  return labelWindows(rec.labels, truth);
+}
+
 }  // namespace
 
 RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOptions& opts) {
@@ -54,7 +64,7 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
   if (gnss && !fs::exists(dir / "groundtruth_enu.tum")) writeTum((dir / "groundtruth_enu.tum").string(), rec.truth);
   if (!rec.estimate_enu.empty()) writeTum((dir / "trajectory_enu.tum").string(), rec.estimate_enu);
   writeEvents((dir / "events.jsonl").string(), rec.events);
-  writeFaultsJsonl((dir / "faults.jsonl").string(), rec.faults);
+  sim::writeFaultTimeline((dir / "faults.jsonl").string(), rec.faults);  // with params and truth
   writeFileAtomically((dir / "scenario.effective.yaml").string(),
                       [&](std::ostream& o) { o << YAML::Dump(s.effective) << "\n"; });
   writeJson((dir / "estimator.effective.json").string(), rec.estimator_config);
@@ -71,7 +81,7 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
     for (const auto& t : rec.timings) frames.push_back(toSec(t.t_ns));
     for (const auto& d : s.checks.detections)
       metrics["detections"][d.key()] =
-          gradeDetection(d, frames, rec.events, truthWindows(d.truth, rec.faults, rec.truth)).toJson();
+          gradeDetection(d, frames, rec.events, detectionTruth(d.truth, rec)).toJson();
   }
   nlohmann::json baselines = nlohmann::json::object();
   std::vector<std::pair<std::string, eval::EvalResult>> baseline_evals;

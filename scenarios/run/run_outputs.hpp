@@ -12,6 +12,7 @@
 #include "estimator/io/tum.hpp"
 #include "estimator/types/event.hpp"
 #include "scenarios/run/runner.hpp"
+#include "scenarios/run/sim_truth.hpp"
 
 namespace gf {
 
@@ -25,6 +26,7 @@ struct RunRecord {
   std::vector<Estimator::FrameTiming> timings;
   nlohmann::json estimator_config;
   nlohmann::json map_metrics;          // dense map metrics (scenarios/run/map_eval.hpp), null when off
+  std::vector<FrameLabel> labels;      // per camera frame truth labels (labels.csv), empty without
   double sim_time_s = 0;      // scenario time covered, s
   double source_ms = 0;       // wall time spent producing measurements (sim or disk), ms
   double estimator_ms = 0;    // wall time spent in the estimator, ms

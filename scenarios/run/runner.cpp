@@ -12,6 +12,7 @@
 #include "scenarios/run/map_eval.hpp"
 #include "scenarios/run/progress.hpp"
 #include "scenarios/run/run_outputs.hpp"
+#include "scenarios/run/sim_truth.hpp"
 #include "scenarios/run/variants.hpp"
 #include "sim/dataset/dataset_writer.hpp"
 
@@ -118,9 +119,11 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
   std::unique_ptr<MapSession> map = makeMapSession(scenario, opts.map, source);  // null when off
   RunRecord rec;
   std::vector<Event> events;
+  sim::LabelTimes label_times;  // rows of labels.csv (live sim only)
   const auto wall0 = Clock::now();
   rec.source_ms = drive(source, [&](const Measurement& m) {
     if (writer) writer->write(m);
+    if (source.simulator()) noteLabelTime(m, label_times);
     const auto t0 = Clock::now();
     estimator.feed(m);
     rec.estimator_ms += msSince(t0);
@@ -158,19 +161,36 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
   if (writer) {
     writer->writeTruth(toTruthSamples(rec.truth));
     writer->writeFaults(rec.faults);
+    if (source.simulator()) writeSimTruth(opts.record_dir, *source.simulator(), label_times, true);
     writer->finish();
   }
+  // Cheap truth files in the run folder; labels.csv also grades label-truth detections.
+  if (source.simulator()) writeSimTruth(opts.out_dir, *source.simulator(), label_times, false);
+  const std::string labels = source.simulator() ? (fs::path(opts.out_dir) / "labels.csv").string()
+                                                : source.labelsPath();
+  if (!labels.empty()) rec.labels = readFrameLabels(labels);
   rec.estimator_config = toJson(est_opts);
   if (map) rec.map_metrics = map->finish(scenario, rec, opts.out_dir);
   return writeRunOutputs(scenario, rec, opts);
 }
 
 void recordDataset(const Scenario& scenario, MeasurementSource& source, const std::string& dir,
-                   bool progress) {
+                   bool progress, bool segment) {
+  sim::Simulator* sim = source.simulator();
+  if (segment && !sim) throw InputError("record --segment: segmentation needs the live simulator");
+  if (segment) sim->enableSegmentation(true);
   sim::DatasetWriter writer(dir, source.calibration());
-  drive(source, [&](const Measurement& m) { writer.write(m); }, progress, scenario.name);
+  sim::LabelTimes times;
+  cv::Mat mask;
+  drive(source, [&](const Measurement& m) {
+    noteLabelTime(m, times);
+    const auto* frame = std::get_if<RgbdFrame>(&m);
+    if (segment && frame && sim->takeSegment(frame->t_ns, mask)) writer.write(*frame, mask);
+    else writer.write(m);
+  }, progress, scenario.name);
   writer.writeTruth(toTruthSamples(source.truth()));
   writer.writeFaults(source.faults());
+  if (sim) writeSimTruth(dir, *sim, times, true);  // faults.jsonl again, with params and truth
   writer.finish();
 }
 

@@ -30,8 +30,10 @@ struct RunOutput {
 /// opts.out_dir. Throws InputError on bad configuration.
 RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const RunOptions& opts);
 
-/// Only drives the source into a dataset folder (no estimator).
+/// Only drives the source into a dataset folder (no estimator). A live simulator also writes
+/// groundtruth_cam/imu.tum, wheel_truth.csv, labels.csv and faults.jsonl with params and truth;
+/// segment: the moving-object masks too (segment/<t_ns>.png; throws InputError without a sim).
 void recordDataset(const Scenario& scenario, MeasurementSource& source, const std::string& dir,
-                   bool progress);
+                   bool progress, bool segment = false);
 
 }  // namespace gf

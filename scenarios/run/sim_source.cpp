@@ -16,6 +16,7 @@ class SimSource : public MeasurementSource {
   }
   std::vector<sim::FaultEvent> faults() const override { return sim_.faultTimeline(); }
   double progress() const override { return duration_s_ > 0 ? sim_.time() / duration_s_ : 1.0; }
+  sim::Simulator* simulator() override { return &sim_; }
 
  private:
   sim::Simulator sim_;

@@ -24,6 +24,10 @@ class MeasurementSource {
   virtual std::vector<sim::FaultEvent> faults() const = 0;
   /// Progress in [0, 1].
   virtual double progress() const = 0;
+  /// The live simulator (truth files, segmentation); null for recorded sources.
+  virtual sim::Simulator* simulator() { return nullptr; }
+  /// labels.csv of a recorded dataset (docs/dataset-format.md); empty when there is none.
+  virtual std::string labelsPath() const { return {}; }
 };
 
 std::unique_ptr<MeasurementSource> makeSimSource(const sim::SimConfig& cfg);

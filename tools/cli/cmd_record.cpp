@@ -17,10 +17,12 @@ void setupRecord(CLI::App& app, int& rc) {
   cmd->add_flag("--quick", args->quick, "Use the scenario's quick (CI) variant");
   cmd->add_option("--set", args->sets, "Override any scenario key: key.path=value");
   cmd->add_flag("--quiet", args->quiet, "No progress bar");
-  cmd->callback([args, &rc] {
+  auto segment = std::make_shared<bool>(false);
+  cmd->add_flag("--segment", *segment, "Also write moving-object masks (segment/<t_ns>.png)");
+  cmd->callback([args, segment, &rc] {
     const Scenario s = loadFromArgs(*args);
     auto source = makeSimSource(s.sim);
-    recordDataset(s, *source, args->out, !args->quiet);
+    recordDataset(s, *source, args->out, !args->quiet, *segment);
     std::cout << "dataset written to " << args->out << "\n";
     rc = 0;
   });
