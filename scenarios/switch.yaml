@@ -1,0 +1,44 @@
+# Switch (Ground-Fusion "Switch" sequence): outdoor -> indoor -> outdoor. The robot drives from
+# the open lawn through the 4 m door into the campus hall (walls and roof block every
+# satellite), turns inside and drives out again.
+name: switch
+description: >
+  Campus: (40,0) east along y = 0 through the hall door (x = 70) to (82,0), a loop inside the
+  hall ((82,5), (74,5)), out through the door and back west to (40,0): ~93 m at 0.6-1.0 m/s.
+  GNSS at 1 Hz: full sky outside, no satellite inside the hall. Until GNSS fusion is on by
+  default the check is the ATE of the local RGB-D + IMU + wheel estimate (paper: 1.32 m).
+world: campus
+duration: 115
+seed: 13
+gating: false
+gating_reason: >
+  quick run (seed 13, 160x120, 45 s): ATE 1.49 m > 1.32 m, worse than wheel odometry (0.064 m)
+  and the loosely coupled SPP fusion (1.16 m). With ~10 tracked features outdoors the local
+  estimate's yaw drifts (5 deg over the first 24 m) and turns ~35 deg off near the hall door;
+  GNSS fusion (#8) is off by default, so nothing global corrects it.
+robot: {x: 40, y: 0, yaw_deg: 0}
+route:
+  lookahead_m: 1.0
+  waypoints:
+    - {x: 66.0, y: 0.0, speed: 1.0}
+    - {x: 82.0, y: 0.0, speed: 0.8}
+    - {x: 82.0, y: 5.0, speed: 0.6}
+    - {x: 74.0, y: 5.0, speed: 0.6}
+    - {x: 72.0, y: 0.0, speed: 0.6}
+    - {x: 60.0, y: 0.0, speed: 0.8}
+    - {x: 40.0, y: 0.0, speed: 1.0, stop: 2}
+sensors:
+  camera: {width: 640, height: 480, rate_hz: 15, depth_max_m: 10.0}
+  imu: {rate_hz: 200}
+  wheel: {rate_hz: 25}
+  gnss: {enabled: true, rate_hz: 1, start_time: "2018-07-29 12:00:00", elevation_mask_deg: 10}
+estimator:
+  config: config/estimator.yaml
+  baselines: [wheel_odometry, spp_loose]
+checks:
+  accuracy: {ate_rmse_max: 1.32, align: se3}
+# --quick (CI): 160x120 camera, first 45 s (through the door and into the hall).
+quick:
+  duration: 45
+  sensors:
+    camera: {width: 160, height: 120}
