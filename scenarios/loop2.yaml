@@ -3,9 +3,14 @@ name: loop2
 description: >
   Carpet loop hall: one lap (38 m) of the carpeted aisle (friction 0.15) at 0.9 m/s with hard
   acceleration (1.5 m/s^2) and turns on the spot at the corners, where the wheels spin on the
-  carpet. Wheel-anomaly detection must drop the slipping intervals (quick run: 29
-  wheel_anomaly events). No detection check yet: the slip is physical, not a fault window;
-  grading it needs the per-wheel truth (labels.csv wheel_invalid) as a detection truth.
+  carpet. Wheel-anomaly detection must drop the slipping intervals: graded per camera frame
+  against labels.csv wheel_invalid (the per-wheel slip truth; the slip is physical, not a
+  fault window).
+gating: false
+gating_reason: >
+  Slip detection below what a useful detector needs (recall and precision >= 0.5): quick run
+  (seed 15) measured recall 0.49 (27 of 55 slipping frames), precision 0.49 (28 false alarms,
+  8.7 % of the 321 non-slipping frames), and one slip window never flagged.
 world: carpet_loop
 duration: 65
 seed: 15
@@ -25,6 +30,8 @@ estimator:
 checks:
   accuracy: {ate_rmse_max: 2.28, align: se3}
   baselines: {must_beat: [wheel_odometry]}
+  detections:
+    - {truth: wheel_invalid, event: wheel_anomaly, recall_min: 0.5, precision_min: 0.5}
 quick:
   duration: 25
   sensors: {camera: {width: 320, height: 240}}

@@ -8,6 +8,7 @@
 #include "estimator/baselines/gnss_baselines.hpp"
 #include "estimator/gnss/geodesy.hpp"
 #include "estimator/gnss/rinex_nav.hpp"
+#include "estimator/io/strict_yaml.hpp"
 #include "scenarios/core/data_paths.hpp"
 #include "scenarios/run/map_eval.hpp"
 #include "scenarios/run/progress.hpp"
