@@ -1,7 +1,8 @@
 // Detection checks: the estimator's events graded per camera frame against the truth (the
 // fault timeline, or ground-truth stillness). Point events (e.g. wheel_anomaly) flag the frame
 // they name; interval events (<event>_start / <event>_end, e.g. stationary) flag every frame
-// between them.
+// between them. The label truths (wheel_invalid, camera_degraded: labels.csv, per camera frame)
+// come from labelWindows (scenarios/run/sim_truth.hpp); run_outputs picks the source.
 #pragma once
 
 #include <string>
