@@ -10,7 +10,8 @@ gating: false
 gating_reason: >
   Slip detection below what a useful detector needs (recall and precision >= 0.5): quick run
   (seed 15) measured recall 0.49 (27 of 55 slipping frames), precision 0.49 (28 false alarms,
-  8.7 % of the 321 non-slipping frames), and one slip window never flagged.
+  8.7 % of the 321 non-slipping frames), and one slip window never flagged. Full run (65 s,
+  640x480): recall 0.52 (55 of 106), precision 1.00, ATE 0.34 m; some slip windows never flagged.
 world: carpet_loop
 duration: 65
 seed: 15
