@@ -36,6 +36,7 @@ bool Estimator::tryStationary(bool* still, bool* camera_still) {
   std::size_t k0 = 0;
   StillnessStats s;
   double par = 0;
+  if (window_.size() < 2) return false;
   auto judge = [&](double span) {
     k0 = window_.size() - 1;
     while (k0 > 1 && toSec(window_.back().t_ns - window_[k0 - 1].t_ns) < span) --k0;
@@ -70,7 +71,8 @@ bool Estimator::tryStationary(bool* still, bool* camera_still) {
     *still = true;  // still lately: wait
     return false;
   }
-  while (window_.size() > 1 && window_[0].t_ns < window_[k0 - 1].t_ns) {  // drop the transient
+  const TimeNs cut_ns = window_[k0 - 1].t_ns;  // frames before it are the transient
+  while (window_.size() > 1 && window_[0].t_ns < cut_ns) {  // drop the transient
     fm_.removeFrame(window_.front().id, window_.cameraPoses(calib_.T_i_c));
     window_.take(0);
   }

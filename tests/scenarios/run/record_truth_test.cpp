@@ -113,5 +113,23 @@ TEST(RecordTruth, RunFolderCarriesTruthAndGradesLabelDetections) {
   EXPECT_EQ(d["truth_frames"].get<int>(), invalid);  // every estimator frame is a camera frame
 }
 
+// Regression: a robot suspended from t = 0 with its wheels driven made the stationary
+// initializer drop the "transient" frames with an index that shifted under the loop (segfault).
+TEST(RecordTruth, SuspendedFromTheStartInitializesWithoutCrashing) {
+  tinyScenario();  // writes the file
+  const Scenario s = loadScenario(::testing::TempDir() + "/record_truth.yaml", false,
+                                  {"faults=[{type: suspension, start: 0, end: 1.5}]", "duration=3",
+                                   "route.commands=[{start: 0, end: 3, v: 0.5, omega: 0.0}]"});
+  RunOptions opts;
+  opts.out_dir = (fs::path(::testing::TempDir()) / "record_truth_suspended").string();
+  fs::remove_all(opts.out_dir);
+  opts.baselines = false;
+  opts.plots = false;
+  auto source = makeSimSource(s.sim);
+  const RunOutput out = runScenario(s, *source, opts);
+  EXPECT_TRUE(out.results.contains("metrics")) << out.results.dump();
+  EXPECT_GT(lineCount(fs::path(opts.out_dir) / "trajectory.tum"), 5);
+}
+
 }  // namespace
 }  // namespace gf
