@@ -163,6 +163,7 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
     writer->writeTruth(toTruthSamples(rec.truth));
     writer->writeFaults(rec.faults);
     if (source.simulator()) writeSimTruth(opts.record_dir, *source.simulator(), label_times, true);
+    if (scenario.sim.gnss.truth_log) writer->writeGnssTruth(*scenario.sim.gnss.truth_log);
     writer->finish();
   }
   // Cheap truth files in the run folder; labels.csv also grades label-truth detections.
@@ -192,6 +193,7 @@ void recordDataset(const Scenario& scenario, MeasurementSource& source, const st
   writer.writeTruth(toTruthSamples(source.truth()));
   writer.writeFaults(source.faults());
   if (sim) writeSimTruth(dir, *sim, times, true);  // faults.jsonl again, with params and truth
+  if (scenario.sim.gnss.truth_log) writer.writeGnssTruth(*scenario.sim.gnss.truth_log);
   writer.finish();
 }
 
