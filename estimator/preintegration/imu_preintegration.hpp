@@ -135,7 +135,8 @@ Eigen::Matrix<T, 15, 1> ImuPreintegration::residualT(
   const V3 corr_v = delta_v_.cast<T>() + J_v_ba * dba + J_v_bg * dbg;
   const V3 corr_p = delta_p_.cast<T>() + J_p_ba * dba + J_p_bg * dbg;
   const T dt(sum_dt_);
-  const V3 g = g_w.cast<T>();
+  // A new vector for T = Jet; only for T = double does Eigen's cast return a reference.
+  const V3 g = g_w.cast<T>();  // NOLINT(performance-unnecessary-copy-initialization)
   const Eigen::Quaternion<T> Qi_inv = Qi.conjugate();
   Eigen::Matrix<T, 15, 1> r;
   r.template segment<3>(ImuIdx::P) = Qi_inv * (Pj - Pi - Vi * dt - T(0.5) * g * dt * dt) - corr_p;
