@@ -47,8 +47,9 @@ if [ "$do_build" = 1 ]; then
   jobs=$(nproc)
   extra=()
   # Sanitizer build: -O1 without debug info keeps the heavy Ceres/Eigen templates quick to
-  # compile (ASan reports still name file:line through the symbolizer's function names).
-  [ "$sanitize" = ON ] && extra=(-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DGF_BUILD_BENCH=OFF)
+  # compile (ASan reports still name file:line through the symbolizer's function names); no
+  # benchmarks and no ROS interop (CI time: the bag interop is tested in the Release step).
+  [ "$sanitize" = ON ] && extra=(-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DGF_BUILD_BENCH=OFF -DGF_BUILD_ROS=OFF)
   cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" \
         -DGF_WERROR=ON -DGF_SANITIZE="$sanitize" "${extra[@]}"
   cmake --build "$build_dir" -j "$jobs"
