@@ -133,10 +133,13 @@ void Estimator::monitorNewest() {
   static const std::vector<WheelSample> kNoWheel;
   const MotionVotes m = classifyMotion(j.imu_raw, i.bg(), anomaly ? kNoWheel : j.wheel_raw,
                                        par.median_px, par.n, motion_opt_);
+  // Without visual evidence the GLRT alone cannot tell rest from a steady drive: with the
+  // wheel excluded, no stillness (slope1: a false ZUPT held the robot rolling downhill).
+  const bool still_now = m.stationary && !(anomaly && !m.has_visual);
   // Debounce: enter after zupt_min_frames consecutive still intervals, leave at the first
   // moving one (a false ZUPT on a slowly moving robot costs more than a late one).
-  still_count_ = m.stationary ? still_count_ + 1 : 0;
-  const bool state = m.stationary && (stationary_ || still_count_ >= opt_.zupt_min_frames);
+  still_count_ = still_now ? still_count_ + 1 : 0;
+  const bool state = still_now && (stationary_ || still_count_ >= opt_.zupt_min_frames);
   nlohmann::json d = m.toJson();
   if (state != stationary_) {
     stationary_ = state;
