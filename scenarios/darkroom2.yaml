@@ -8,7 +8,7 @@ duration: 60
 seed: 5
 gating: false
 gating_reason: >
-  quick run (seed 5): initialized visual (expected wheel_dynamic): auto-gain leaves enough corners at gain 0.03; ATE 0.050 m (bound 0.22 met) but wheel odometry 0.033 m is better.
+  quick run (seed 5, commit 1b84079): initialized visual (expected wheel_dynamic): at gain 0.03 there are genuinely enough depth-valid features; ATE 0.057 m (bound 0.22 met) but wheel odometry 0.033 m is better.
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   waypoints:

@@ -9,7 +9,7 @@ duration: 80
 seed: 7
 gating: false
 gating_reason: >
-  quick run (seed 7): ATE 0.031 m (bound 0.36 met) and better than with the consistency check off (0.032 m), but wheel odometry alone gives 0.019 m on this short straight drive.
+  quick run (seed 7, commit 1b84079): ATE 0.054 m (bound 0.36 met), wheel_dynamic init, but wheel odometry alone gives 0.019 m on this short straight drive. Full run (80 s): ATE 0.21 m with the estimate sinking to z = -1.25 m and pitch off ~4.7 deg in the first 20 s (dense-map evaluation, #10).
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   waypoints:

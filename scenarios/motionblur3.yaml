@@ -8,7 +8,7 @@ duration: 20
 seed: 10
 gating: false
 gating_reason: >
-  quick run (seed 10): initialized visual (expected wheel_dynamic: there is no gyro-rate trigger for aggressive motion yet); ATE 0.017 m meets 0.26 m and beats the ESKF (0.43 m).
+  quick run (seed 10, commit 1b84079): initialized visual at 0.467 s (expected wheel_dynamic: the fast-rotation trigger, median |gyro| > 1.0 rad/s, does not fire while the robot spins up); ATE 0.021 m meets 0.26 m and beats the ESKF (0.43 m).
 robot: {x: -2, y: 0, yaw_deg: 0}
 route:
   commands:

@@ -9,7 +9,7 @@ duration: 30
 seed: 11
 gating: false
 gating_reason: >
-  quick run (seed 11): ATE 0.0005 m (bound 0.01 met), stationary recall 0.95, far better than wheel odometry (1.08 m), but it initializes visual at 0.47 s instead of stationary: the lift transient at t = 0 keeps the IMU stillness vote false for the first window.
+  quick run (seed 11, commit 1b84079): initializes stationary at 0.6 s now and stationary recall 0.94, but ATE 0.011 m > 0.01 m: the estimate jumps ~1.5 cm when the window first fills with parked keyframes (~3.7 s) and the oldest is marginalized with its ZUPT factors. Wheel odometry 1.08 m.
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   commands:                    # lifted at t = 0; the wheels start spinning at 1.5 s
