@@ -57,8 +57,14 @@ void loadAndSimulate(const std::string& world) {
   EXPECT_GT(sim.truth().back().T_w_b.p.x(), 2.0);
 }
 
-TEST(Worlds, WallLoadsAndSimulates) { loadAndSimulate("wall.xml"); }
-TEST(Worlds, HallLoadsAndSimulates) { loadAndSimulate("hall.xml"); }
+TEST(Worlds, WallLoadsAndSimulates) {
+  loadAndSimulate("wall.xml");
+  EXPECT_FALSE(::testing::Test::HasFailure());
+}
+TEST(Worlds, HallLoadsAndSimulates) {
+  loadAndSimulate("hall.xml");
+  EXPECT_FALSE(::testing::Test::HasFailure());
+}
 
 // Shi-Tomasi corners (150, quality 0.01, min distance 8 px) of a frame.
 std::vector<cv::Point2f> corners(const cv::Mat& bgr) {
