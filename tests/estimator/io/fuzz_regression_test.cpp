@@ -64,6 +64,7 @@ TEST(FuzzRegression, RinexObsEpochYearOutOfRange) {
   std::istringstream in(readAll(inputPath("rinex_obs_year_4042.obs")));
   expectInputError([&] { (void)gnss::readRinexObs(in, "year4042.obs"); },
                    {"year4042.obs:33: ", "malformed epoch line", "year 1980-2200"});
+  EXPECT_FALSE(::testing::Test::HasFailure());
 }
 
 // A GPS week of 2.149e14 was cast to int: undefined behaviour in toKepler().
@@ -71,6 +72,7 @@ TEST(FuzzRegression, RinexNavOrbitValueOutOfRange) {
   std::istringstream in(readAll(inputPath("rinex_nav_huge_week.nav")));
   expectInputError([&] { (void)gnss::readRinexNav(in, "week.nav"); },
                    {"week.nav:16: ", "out of range", "|value| <= 1e9"});
+  EXPECT_FALSE(::testing::Test::HasFailure());
 }
 
 // Non-finite numbers (strtod accepts "nan" and "inf") are rejected in every RINEX field.

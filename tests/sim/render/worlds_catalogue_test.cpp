@@ -54,8 +54,14 @@ void loadAndSimulate(const std::string& world) {
   EXPECT_GT(sim.truth().back().T_w_b.p.x(), 2.0);
 }
 
-TEST(NewWorlds, DarkroomLoadsAndSimulates) { loadAndSimulate("darkroom.xml"); }
-TEST(NewWorlds, CorridorLoadsAndSimulates) { loadAndSimulate("corridor.xml"); }
+TEST(NewWorlds, DarkroomLoadsAndSimulates) {
+  loadAndSimulate("darkroom.xml");
+  EXPECT_FALSE(::testing::Test::HasFailure());
+}
+TEST(NewWorlds, CorridorLoadsAndSimulates) {
+  loadAndSimulate("corridor.xml");
+  EXPECT_FALSE(::testing::Test::HasFailure());
+}
 TEST(NewWorlds, CarpetLoopLoadsAndSimulates) { loadAndSimulate("carpet_loop.xml"); }
 TEST(NewWorlds, SlopeLoadsAndSimulates) { loadAndSimulate("slope.xml"); }
 TEST(NewWorlds, RoughLoadsAndSimulates) { loadAndSimulate("rough.xml"); }
