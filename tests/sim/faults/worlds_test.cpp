@@ -1,7 +1,6 @@
 // Fault worlds: wall.xml (plain corridor) and hall.xml (walking people). Each loads < 2 s and
 // simulates 10 s with the camera without MuJoCo warnings; hall people cover many corners.
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -17,53 +16,24 @@
 #include "sim/world/fault_injector.hpp"
 #include "sim/world/scene_loader.hpp"
 #include "tests/sim/core/sim_test_util.hpp"
+#include "tests/sim/core/world_smoke.hpp"
 
 namespace gf::sim {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-// Loads, then drives 10 s at 160x120 / 15 Hz; the simulator throws on any MuJoCo warning.
-void loadAndSimulate(const std::string& world) {
-  SimConfig c;
-  c.world_path = test::assetPath("worlds/" + world);
-  c.robot_path = test::assetPath("robot/robot.xml");
-  c.duration_s = 10;
-  c.camera.width = 160;
-  c.camera.height = 120;
-  c.route.commands = {{0.5, 6.0, 0.6, 0.0}, {6.0, 8.0, 0.0, 1.0}, {8.0, 10.0, 0.5, 0.0}};
-  const auto t0 = Clock::now();
-  ModelPtr m = loadScene(c.world_path, c.robot_path);
-  const double load_s = secondsSince(t0);
-  EXPECT_LT(load_s, 2.0);
-  const auto t1 = Clock::now();
-  Simulator sim(c);
-  std::vector<Measurement> out;
-  int frames = 0;
-  ASSERT_NO_THROW({
-    while (sim.next(out)) {
-      for (const Measurement& x : out) frames += std::holds_alternative<RgbdFrame>(x);
-      out.clear();
-    }
-  });
-  const double run_s = secondsSince(t1);
-  std::printf("%s: load %.2f s, 10 s simulated in %.2f s (RTF %.2f at 160x120), %d frames\n",
-              world.c_str(), load_s, run_s, 10.0 / run_s, frames);
-  EXPECT_EQ(frames, 151);
-  EXPECT_GT(sim.truth().back().T_w_b.p.x(), 2.0);
-}
-
 TEST(Worlds, WallLoadsAndSimulates) {
-  loadAndSimulate("wall.xml");
-  EXPECT_FALSE(::testing::Test::HasFailure());
+  const test::WorldSmoke r = test::runWorldSmoke("wall.xml");
+  EXPECT_EQ(r.error, "");
+  EXPECT_LT(r.load_s, 2.0);
+  EXPECT_EQ(r.frames, 151);
+  EXPECT_GT(r.final_x_m, 2.0);
 }
 TEST(Worlds, HallLoadsAndSimulates) {
-  loadAndSimulate("hall.xml");
-  EXPECT_FALSE(::testing::Test::HasFailure());
+  const test::WorldSmoke r = test::runWorldSmoke("hall.xml");
+  EXPECT_EQ(r.error, "");
+  EXPECT_LT(r.load_s, 2.0);
+  EXPECT_EQ(r.frames, 151);
+  EXPECT_GT(r.final_x_m, 2.0);
 }
 
 // Shi-Tomasi corners (150, quality 0.01, min distance 8 px) of a frame.

@@ -2,7 +2,6 @@
 // the camera without MuJoCo warnings; and each shows what it is for: the ramp is climbed at its
 // angle, the rough road shakes the robot, the carpet loop slips under hard acceleration, the
 // corridor is long and textured.
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -16,11 +15,10 @@
 #include "sim/simulator.hpp"
 #include "sim/world/scene_loader.hpp"
 #include "tests/sim/core/sim_test_util.hpp"
+#include "tests/sim/core/world_smoke.hpp"
 
 namespace gf::sim {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 SimConfig worldConfig(const std::string& world, double duration_s) {
   SimConfig c;
@@ -32,39 +30,42 @@ SimConfig worldConfig(const std::string& world, double duration_s) {
   return c;
 }
 
-// Loads, then drives 10 s at 160x120 / 15 Hz; the simulator throws on any MuJoCo warning.
-void loadAndSimulate(const std::string& world) {
-  SimConfig c = worldConfig(world, 10);
-  c.route.commands = {{0.5, 6.0, 0.6, 0.0}, {6.0, 8.0, 0.0, 1.0}, {8.0, 10.0, 0.5, 0.0}};
-  const auto t0 = Clock::now();
-  ModelPtr m = loadScene(c.world_path, c.robot_path);
-  const double load_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  EXPECT_LT(load_s, 2.0);
-  Simulator sim(c);
-  std::vector<Measurement> out;
-  int frames = 0;
-  ASSERT_NO_THROW({
-    while (sim.next(out)) {
-      for (const Measurement& x : out) frames += std::holds_alternative<RgbdFrame>(x);
-      out.clear();
-    }
-  });
-  std::printf("%s: load %.2f s, %d frames\n", world.c_str(), load_s, frames);
-  EXPECT_EQ(frames, 151);
-  EXPECT_GT(sim.truth().back().T_w_b.p.x(), 2.0);
-}
 
 TEST(NewWorlds, DarkroomLoadsAndSimulates) {
-  loadAndSimulate("darkroom.xml");
-  EXPECT_FALSE(::testing::Test::HasFailure());
+  const test::WorldSmoke r = test::runWorldSmoke("darkroom.xml");
+  EXPECT_EQ(r.error, "");
+  EXPECT_LT(r.load_s, 2.0);
+  EXPECT_EQ(r.frames, 151);
+  EXPECT_GT(r.final_x_m, 2.0);
 }
 TEST(NewWorlds, CorridorLoadsAndSimulates) {
-  loadAndSimulate("corridor.xml");
-  EXPECT_FALSE(::testing::Test::HasFailure());
+  const test::WorldSmoke r = test::runWorldSmoke("corridor.xml");
+  EXPECT_EQ(r.error, "");
+  EXPECT_LT(r.load_s, 2.0);
+  EXPECT_EQ(r.frames, 151);
+  EXPECT_GT(r.final_x_m, 2.0);
 }
-TEST(NewWorlds, CarpetLoopLoadsAndSimulates) { loadAndSimulate("carpet_loop.xml"); }
-TEST(NewWorlds, SlopeLoadsAndSimulates) { loadAndSimulate("slope.xml"); }
-TEST(NewWorlds, RoughLoadsAndSimulates) { loadAndSimulate("rough.xml"); }
+TEST(NewWorlds, CarpetLoopLoadsAndSimulates) {
+  const test::WorldSmoke r = test::runWorldSmoke("carpet_loop.xml");
+  EXPECT_EQ(r.error, "");
+  EXPECT_LT(r.load_s, 2.0);
+  EXPECT_EQ(r.frames, 151);
+  EXPECT_GT(r.final_x_m, 2.0);
+}
+TEST(NewWorlds, SlopeLoadsAndSimulates) {
+  const test::WorldSmoke r = test::runWorldSmoke("slope.xml");
+  EXPECT_EQ(r.error, "");
+  EXPECT_LT(r.load_s, 2.0);
+  EXPECT_EQ(r.frames, 151);
+  EXPECT_GT(r.final_x_m, 2.0);
+}
+TEST(NewWorlds, RoughLoadsAndSimulates) {
+  const test::WorldSmoke r = test::runWorldSmoke("rough.xml");
+  EXPECT_EQ(r.error, "");
+  EXPECT_LT(r.load_s, 2.0);
+  EXPECT_EQ(r.frames, 151);
+  EXPECT_GT(r.final_x_m, 2.0);
+}
 
 // Pitch of the body (rad, nose up positive) from its x axis.
 double pitchOf(const Pose& T) {
