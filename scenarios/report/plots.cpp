@@ -19,7 +19,8 @@ struct Box {
   }
 };
 
-cv::Scalar bgr(int c) { return cv::Scalar(c >> 16 & 255, c >> 8 & 255, c & 255); }
+// 0xRRGGBB -> OpenCV (B, G, R).
+cv::Scalar bgr(int rgb) { return cv::Scalar(rgb & 255, rgb >> 8 & 255, rgb >> 16 & 255); }
 
 Box dataBox(const std::vector<PlotSeries>& series, bool equal_axes, double aspect) {
   Box b;
@@ -70,10 +71,10 @@ void writeLinePlot(const std::string& path, const std::string& title, const std:
   cv::rectangle(img, area, black, 1);
   for (const auto& s : series)
     for (std::size_t i = 1; i < s.xy.size(); ++i)
-      cv::line(img, px(s.xy[i - 1]), px(s.xy[i]), bgr(s.color_bgr), 2, cv::LINE_AA);
+      cv::line(img, px(s.xy[i - 1]), px(s.xy[i]), bgr(s.color_rgb), 2, cv::LINE_AA);
   for (std::size_t i = 0; i < series.size(); ++i) {  // legend
     const cv::Point at(L + 10, T + 20 + 20 * int(i));
-    cv::line(img, at, at + cv::Point(25, 0), bgr(series[i].color_bgr), 3);
+    cv::line(img, at, at + cv::Point(25, 0), bgr(series[i].color_rgb), 3);
     cv::putText(img, series[i].label, at + cv::Point(32, 5), cv::FONT_HERSHEY_SIMPLEX, 0.5, black, 1, cv::LINE_AA);
   }
   cv::putText(img, title, cv::Point(L, 25), cv::FONT_HERSHEY_SIMPLEX, 0.65, black, 1, cv::LINE_AA);

@@ -13,7 +13,7 @@ namespace gf {
 struct PlotSeries {
   std::string label;
   std::vector<Eigen::Vector2d> xy;   // points in plot units
-  int color_bgr = 0;                 // 0xBBGGRR
+  int color_rgb = 0;                 // 0xRRGGBB (as in matplotlib: 0x1f77b4 is its blue)
 };
 
 /// Line plot with axes, ticks, legend. `equal_axes` keeps metres square (trajectories).
