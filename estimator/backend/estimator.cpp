@@ -252,11 +252,16 @@ void Estimator::afterFeatures(std::unique_ptr<Frame> f, const FrameFeatures& ff,
     kd = decideKeyframe(fm_, window_[n - 3].id, window_[n - 2].id, continued,
                         window_.back().n_features - continued, opt_);
   // Parked (ZUPT): keep a window frame every anomaly horizon, else the still frames merge
-  // into one long interval and the wheel-anomaly / visual votes lose their horizon.
-  if (n >= 3 && !kd.keyframe && window_[n - 2].zero_velocity &&
-      toSec(window_[n - 2].t_ns - window_[n - 3].t_ns) >= opt_.wheel_anomaly_horizon_s) {
+  // into one long interval and the wheel-anomaly / visual votes lose their horizon. Moving
+  // with no parallax (covered lens): one every keyframe_max_interval_s.
+  const double gap_s = n >= 3 ? toSec(window_[n - 2].t_ns - window_[n - 3].t_ns) : 0.0;
+  if (n >= 3 && !kd.keyframe && window_[n - 2].zero_velocity && gap_s >= opt_.wheel_anomaly_horizon_s) {
     kd.keyframe = true;
     kd.reason = "parked";
+  } else if (n >= 3 && !kd.keyframe && opt_.keyframe_max_interval_s > 0 &&
+             gap_s >= opt_.keyframe_max_interval_s) {
+    kd.keyframe = true;
+    kd.reason = "max_interval";
   }
   if (n >= 2) window_[n - 2].keyframe = kd.keyframe;
   if (initialized_ && kd.keyframe && n >= 2)
@@ -351,11 +356,7 @@ const Frame& Estimator::newest() const {
 }
 
 void Estimator::emit(TimeNs t, const std::string& type, nlohmann::json data) {
-  Event e;
-  e.t_ns = t;
-  e.type = type;
-  e.data = std::move(data);
-  events_.push_back(std::move(e));
+  events_.push_back(Event{t, type, std::move(data)});
 }
 
 }  // namespace gf

@@ -18,17 +18,6 @@ constexpr double kWeakClockSigmaM = 1e3;    // weak prior on clock blocks, m
 constexpr double kWeakDriftSigmaMps = 1e2;  // weak prior on drift blocks, m/s
 constexpr double kEpochKeepS = 60.0;        // epochs older than this are dropped, s
 
-const char* sysName(GnssSystem s) {
-  switch (s) {
-    case GnssSystem::GPS: return "G";
-    case GnssSystem::Galileo: return "E";
-    case GnssSystem::BeiDou: return "C";
-    case GnssSystem::GLONASS: return "R";
-    case GnssSystem::QZSS: return "J";
-  }
-  return "?";
-}
-
 }  // namespace
 
 GnssFusion::GnssFusion(const GnssFusionOptions& opt, const Eigen::Vector3d& lever_i)
@@ -91,7 +80,7 @@ void GnssFusion::screenEpoch(Buffered& b, const Window& w, std::size_t i, double
     ++counts[rejectName(s.reject)];
     if (!s.usable())
       emit(b.raw.t_ns, "gnss_satellite_rejected",
-           {{"sys", sysName(s.sys)}, {"prn", s.prn}, {"reason", rejectName(s.reject)},
+           {{"sys", systemLetter(s.sys)}, {"prn", s.prn}, {"reason", rejectName(s.reject)},
             {"el_deg", s.el_rad * 180 / M_PI}, {"residual_m", s.residual_m}});
   }
   for (auto& [g, v] : res) {
@@ -168,7 +157,7 @@ void GnssFusion::addFactors(ceres::Problem& problem, Window& w) {
   for (auto& b : epochs_) b.in_problem = false;
   last_groups_.clear();
   anchor_prior_added_ = false;
-  if (!nav_ || w.size() < 2) return;
+  if (!nav_ || w.size() < 2 || !opt_.pose_coupling) return;  // anchor filter: afterSolve
   const bool gated = lowSpeed(w);
   std::vector<std::pair<Buffered*, std::pair<std::size_t, double>>> in_window;
   std::set<int> groups;
@@ -207,11 +196,7 @@ std::vector<Event> GnssFusion::drainEvents() {
 }
 
 void GnssFusion::emit(TimeNs t, const std::string& type, nlohmann::json data) {
-  Event e;
-  e.t_ns = t;
-  e.type = type;
-  e.data = std::move(data);
-  events_.push_back(std::move(e));
+  events_.push_back(Event{t, type, std::move(data)});
 }
 
 }  // namespace gf
