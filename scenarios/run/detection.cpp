@@ -45,27 +45,47 @@ nlohmann::json DetectionResult::toJson() const {
           {"latency_s", latency_s < 0 ? nlohmann::json() : nlohmann::json(latency_s)}};
 }
 
+void StillWindows::add(const StampedPose& p) {
+  if (has_prev_) {
+    const double dt = p.t - prev_.t;
+    if (dt > 0) {
+      const double v = (p.T.p - prev_.T.p).norm() / dt;
+      const double w_rate = Eigen::AngleAxisd(prev_.T.q.conjugate() * p.T.q).angle() / dt;
+      const bool still = v < 0.01 && w_rate < 0.5 * M_PI / 180.0;
+      if (still && open_ < 0) open_ = prev_.t;
+      if (!still && open_ >= 0) {
+        closed_.emplace_back(open_, p.t);
+        open_ = -1;
+      }
+    }
+  }
+  prev_ = p;
+  has_prev_ = true;
+}
+
+std::vector<std::pair<double, double>> StillWindows::windows() const {
+  auto w = closed_;
+  if (open_ >= 0) w.emplace_back(open_, prev_.t + 1e-9);
+  return w;
+}
+
+std::vector<std::pair<double, double>> truthWindows(
+    const std::string& truth, const std::vector<sim::FaultEvent>& faults,
+    const std::vector<std::pair<double, double>>& still) {
+  if (truth == "stationary") return still;
+  std::vector<std::pair<double, double>> w;
+  for (const auto& f : faults)
+    if (f.type == truth) w.emplace_back(f.start_s, f.end_s);
+  return w;
+}
+
 std::vector<std::pair<double, double>> truthWindows(const std::string& truth,
                                                     const std::vector<sim::FaultEvent>& faults,
                                                     const std::vector<StampedPose>& gt) {
-  std::vector<std::pair<double, double>> w;
-  if (truth != "stationary") {
-    for (const auto& f : faults)
-      if (f.type == truth) w.emplace_back(f.start_s, f.end_s);
-    return w;
-  }
-  double open = -1;
-  for (std::size_t i = 1; i < gt.size(); ++i) {
-    const double dt = gt[i].t - gt[i - 1].t;
-    if (dt <= 0) continue;
-    const double v = (gt[i].T.p - gt[i - 1].T.p).norm() / dt;
-    const double w_rate = Eigen::AngleAxisd(gt[i - 1].T.q.conjugate() * gt[i].T.q).angle() / dt;
-    const bool still = v < 0.01 && w_rate < 0.5 * M_PI / 180.0;
-    if (still && open < 0) open = gt[i - 1].t;
-    if (!still && open >= 0) { w.emplace_back(open, gt[i].t); open = -1; }
-  }
-  if (open >= 0) w.emplace_back(open, gt.back().t + 1e-9);
-  return w;
+  StillWindows still;
+  if (truth == "stationary")
+    for (const auto& p : gt) still.add(p);
+  return truthWindows(truth, faults, still.windows());
 }
 
 DetectionResult gradeDetection(const DetectionSpec& spec, const std::vector<double>& frames,

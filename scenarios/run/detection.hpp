@@ -24,11 +24,30 @@ struct DetectionResult {
   nlohmann::json toJson() const;
 };
 
+/// Ground-truth stillness, sample by sample (long runs keep no truth): windows [start, end) s
+/// where speed < 1 cm/s and yaw/roll/pitch rate < 0.5 deg/s between consecutive samples.
+class StillWindows {
+ public:
+  void add(const StampedPose& p);
+  /// The windows so far; an open one ends just after the last sample.
+  std::vector<std::pair<double, double>> windows() const;
+
+ private:
+  bool has_prev_ = false;
+  StampedPose prev_;
+  double open_ = -1;  // s, start of the open window; < 0: none
+  std::vector<std::pair<double, double>> closed_;
+};
+
 /// Truth windows [start, end) s: the fault windows of that type, or for "stationary" the
 /// stretches where ground-truth speed < 1 cm/s and yaw/roll/pitch rate < 0.5 deg/s.
 std::vector<std::pair<double, double>> truthWindows(const std::string& truth,
                                                     const std::vector<sim::FaultEvent>& faults,
                                                     const std::vector<StampedPose>& gt);
+/// The same with the stillness windows already computed (StillWindows over the full truth).
+std::vector<std::pair<double, double>> truthWindows(
+    const std::string& truth, const std::vector<sim::FaultEvent>& faults,
+    const std::vector<std::pair<double, double>>& still);
 
 DetectionResult gradeDetection(const DetectionSpec& spec, const std::vector<double>& frame_times,
                                const std::vector<Event>& events,

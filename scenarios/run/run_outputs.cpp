@@ -19,12 +19,6 @@ void writeJson(const std::string& path, const nlohmann::json& j) {
   writeFileAtomically(path, [&](std::ostream& o) { o << j.dump(2) << "\n"; });
 }
 
-void writeEvents(const std::string& path, const std::vector<Event>& events) {
-  writeFileAtomically(path, [&](std::ostream& o) {
-    for (const auto& e : events) o << e.toJson().dump() << "\n";
-  });
-}
-
 nlohmann::json timingJson(const RunRecord& rec) {
   std::vector<double> total, front, solve;
   for (const auto& t : rec.timings) {
@@ -45,7 +39,7 @@ nlohmann::json timingJson(const RunRecord& rec) {
 /// Truth windows of a detection check: labels.csv for label truths, else the fault timeline or
 /// ground-truth stillness. A label truth without labels is an input error.
 std::vector<std::pair<double, double>> detectionTruth(const std::string& truth, const RunRecord& rec) {
-  if (!isLabelTruth(truth)) return truthWindows(truth, rec.faults, rec.truth);
+  if (!isLabelTruth(truth)) return truthWindows(truth, rec.faults, rec.still_windows);
   if (rec.labels.empty())
     throw InputError("detection truth '" + truth + "' needs labels.csv (a live sim run or a dataset with labels)");
   return labelWindows(rec.labels, truth);
@@ -56,14 +50,11 @@ std::vector<std::pair<double, double>> detectionTruth(const std::string& truth, 
 RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOptions& opts) {
   const fs::path dir(opts.out_dir);
   fs::create_directories(dir);
-  writeTum((dir / "groundtruth.tum").string(), rec.truth);
   writeTum((dir / "trajectory.tum").string(), rec.estimate);
   // GNSS scenarios: the world frame is ENU about the geodetic origin, so the body truth is the
   // ENU truth; trajectory_enu.tum is the estimate mapped through the GNSS anchor and yaw.
   const bool gnss = s.sim.gnss.enabled;
-  if (gnss && !fs::exists(dir / "groundtruth_enu.tum")) writeTum((dir / "groundtruth_enu.tum").string(), rec.truth);
   if (!rec.estimate_enu.empty()) writeTum((dir / "trajectory_enu.tum").string(), rec.estimate_enu);
-  writeEvents((dir / "events.jsonl").string(), rec.events);
   sim::writeFaultTimeline((dir / "faults.jsonl").string(), rec.faults);  // with params and truth
   writeFileAtomically((dir / "scenario.effective.yaml").string(),
                       [&](std::ostream& o) { o << YAML::Dump(s.effective) << "\n"; });
@@ -74,7 +65,7 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
   nlohmann::json metrics = accuracyMetrics(rec.truth, rec.estimate, align, &est_eval);
   metrics.update(initMetrics(rec.events));
   if (gnss) metrics["enu"] = accuracyMetrics(rec.truth, rec.estimate_enu, eval::AlignMode::NONE);
-  metrics["events"] = rec.events.size();
+  metrics["events"] = rec.event_count;
   if (!rec.map_metrics.is_null()) metrics.update(rec.map_metrics);
   if (!s.checks.detections.empty()) {
     std::vector<double> frames;

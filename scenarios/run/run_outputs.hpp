@@ -17,12 +17,16 @@
 namespace gf {
 
 struct RunRecord {
-  std::vector<StampedPose> truth;      // body ground truth
+  // Long runs stay small: the runner streams groundtruth*.tum and events.jsonl to disk while it
+  // runs (TruthStream, EventLog) and keeps here only what the evaluation reads.
+  std::vector<StampedPose> truth;      // body ground truth, compact (TruthStream::compact)
+  std::vector<std::pair<double, double>> still_windows;  // ground-truth stillness, s (full rate)
   std::vector<StampedPose> estimate;   // estimator body trajectory
   std::vector<StampedPose> estimate_enu;  // GNSS: body in ENU about the world origin (empty without)
   std::vector<std::pair<std::string, std::vector<StampedPose>>> baselines;
   std::vector<sim::FaultEvent> faults;
-  std::vector<Event> events;
+  std::vector<Event> events;           // the events the evaluation reads (EventLog::kept)
+  std::size_t event_count = 0;         // every event (all are in events.jsonl)
   std::vector<Estimator::FrameTiming> timings;
   nlohmann::json estimator_config;
   nlohmann::json map_metrics;          // dense map metrics (scenarios/run/map_eval.hpp), null when off
@@ -33,7 +37,7 @@ struct RunRecord {
   double wall_ms = 0;         // whole loop, ms
 };
 
-/// Writes the run folder and returns the results (passed = every check passed).
+/// Writes the rest of the run folder (groundtruth.tum and events.jsonl are already there) and returns the results (passed = every check passed).
 RunOutput writeRunOutputs(const Scenario& scenario, const RunRecord& rec, const RunOptions& opts);
 
 }  // namespace gf

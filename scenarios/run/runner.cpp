@@ -11,9 +11,11 @@
 #include "estimator/io/strict_yaml.hpp"
 #include "scenarios/core/data_paths.hpp"
 #include "scenarios/run/map_eval.hpp"
+#include "scenarios/run/event_log.hpp"
 #include "scenarios/run/progress.hpp"
 #include "scenarios/run/run_outputs.hpp"
 #include "scenarios/run/sim_truth.hpp"
+#include "scenarios/run/truth_stream.hpp"
 #include "scenarios/run/variants.hpp"
 #include "sim/dataset/dataset_writer.hpp"
 
@@ -87,6 +89,40 @@ std::vector<sim::TruthSample> toTruthSamples(const std::vector<StampedPose>& tru
   return out;
 }
 
+/// Event types the detection checks grade (kept in memory by the EventLog).
+std::vector<std::string> gradedEvents(const Scenario& s) {
+  std::vector<std::string> out;
+  for (const auto& d : s.checks.detections) out.push_back(d.event);
+  return out;
+}
+
+/// The TUM files that receive the full-rate body truth: groundtruth.tum, and for GNSS
+/// scenarios groundtruth_enu.tum (the world frame is ENU about the geodetic origin).
+std::vector<std::string> truthPaths(const Scenario& s, const std::string& dir) {
+  const fs::path d(dir);
+  std::vector<std::string> out{(d / "groundtruth.tum").string()};
+  if (s.sim.gnss.enabled && !fs::exists(d / "groundtruth_enu.tum")) out.push_back((d / "groundtruth_enu.tum").string());
+  return out;
+}
+
+/// Camera frames and wheel samples: the stamps of the estimate and of the baselines.
+void noteTruthStamp(const Measurement& m, TruthStream& truth) {
+  if (const auto* f = std::get_if<RgbdFrame>(&m)) truth.noteTime(toSec(f->t_ns));
+  else if (const auto* w = std::get_if<WheelSample>(&m)) truth.noteTime(toSec(w->t_ns));
+}
+
+/// The dataset's truth files (full rate) after a run with --record.
+void finishRecording(const Scenario& scenario, MeasurementSource& source, sim::DatasetWriter& writer,
+                     const std::string& dir, const sim::LabelTimes& label_times,
+                     const std::vector<sim::FaultEvent>& faults) {
+  if (source.simulator()) writer.writeTruth(source.simulator()->truth());
+  else writer.writeTruth(toTruthSamples(source.truth()));
+  writer.writeFaults(faults);
+  if (source.simulator()) writeSimTruth(dir, *source.simulator(), label_times, true);
+  if (scenario.sim.gnss.truth_log) writer.writeGnssTruth(*scenario.sim.gnss.truth_log);
+  writer.finish();
+}
+
 }  // namespace
 
 RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const RunOptions& opts) {
@@ -119,30 +155,44 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
 
   std::unique_ptr<MapSession> map = makeMapSession(scenario, opts.map, source);  // null when off
   RunRecord rec;
-  std::vector<Event> events;
+  // Long runs: events and ground truth go to disk as they come; only compact data stays.
+  EventLog events((fs::path(opts.out_dir) / "events.jsonl").string(), gradedEvents(scenario));
+  TruthStream truth(truthPaths(scenario, opts.out_dir));
+  std::vector<StampedPose> new_truth;
   sim::LabelTimes label_times;  // rows of labels.csv (live sim only)
   const auto wall0 = Clock::now();
   rec.source_ms = drive(source, [&](const Measurement& m) {
     if (writer) writer->write(m);
     if (source.simulator()) noteLabelTime(m, label_times);
+    noteTruthStamp(m, truth);
     const auto t0 = Clock::now();
     estimator.feed(m);
     rec.estimator_ms += msSince(t0);
     if (map) map->afterFeed(m, estimator);
-    for (auto& e : estimator.drainEvents()) events.push_back(std::move(e));
+    for (auto& e : estimator.drainEvents()) events.add(std::move(e));
     for (auto& b : baselines) b->feed(m);
     for (auto& v : variants) {
       v.second->feed(m);
       v.second->drainEvents();
     }
     rec.sim_time_s = toSec(timeOf(m));
+    new_truth.clear();
+    source.takeTruth(new_truth, false);
+    truth.add(new_truth);
   }, opts.progress, scenario.name);
   rec.wall_ms = msSince(wall0);
-  for (auto& e : estimator.drainEvents()) events.push_back(std::move(e));
+  for (auto& e : estimator.drainEvents()) events.add(std::move(e));
+  new_truth.clear();
+  source.takeTruth(new_truth, true);
+  truth.add(new_truth);
+  truth.commit();
+  events.commit();
 
-  rec.truth = source.truth();
+  rec.truth = truth.takeCompact();
+  rec.still_windows = truth.stillWindows();
   rec.faults = source.faults();
-  rec.events = std::move(events);
+  rec.event_count = events.count();
+  rec.events = events.takeKept();
   for (const auto& [t, T] : estimator.trajectory()) rec.estimate.push_back({toSec(t), T});
   if (gnss_setup.nav)
     for (const auto& [t, T] : estimator.trajectoryEnu(gnss_setup.origin_ecef)) rec.estimate_enu.push_back({toSec(t), T});
@@ -159,13 +209,7 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
     for (const auto& [t, T] : est->trajectory()) traj.push_back({toSec(t), T});
     rec.baselines.emplace_back(name, std::move(traj));
   }
-  if (writer) {
-    writer->writeTruth(toTruthSamples(rec.truth));
-    writer->writeFaults(rec.faults);
-    if (source.simulator()) writeSimTruth(opts.record_dir, *source.simulator(), label_times, true);
-    if (scenario.sim.gnss.truth_log) writer->writeGnssTruth(*scenario.sim.gnss.truth_log);
-    writer->finish();
-  }
+  if (writer) finishRecording(scenario, source, *writer, opts.record_dir, label_times, rec.faults);
   // Cheap truth files in the run folder; labels.csv also grades label-truth detections.
   if (source.simulator()) writeSimTruth(opts.out_dir, *source.simulator(), label_times, false);
   const std::string labels = source.simulator() ? (fs::path(opts.out_dir) / "labels.csv").string()

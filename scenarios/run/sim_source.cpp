@@ -14,6 +14,10 @@ class SimSource : public MeasurementSource {
     for (const auto& s : sim_.truth()) out.push_back({toSec(s.t_ns), s.T_w_b});
     return out;
   }
+  void takeTruth(std::vector<StampedPose>& out, bool /*at_end*/) override {
+    const auto& all = sim_.truth();
+    for (; taken_ < all.size(); ++taken_) out.push_back({toSec(all[taken_].t_ns), all[taken_].T_w_b});
+  }
   std::vector<sim::FaultEvent> faults() const override { return sim_.faultTimeline(); }
   double progress() const override { return duration_s_ > 0 ? sim_.time() / duration_s_ : 1.0; }
   sim::Simulator* simulator() override { return &sim_; }
@@ -21,6 +25,7 @@ class SimSource : public MeasurementSource {
  private:
   sim::Simulator sim_;
   double duration_s_;
+  std::size_t taken_ = 0;  // truth samples handed over by takeTruth
 };
 
 }  // namespace

@@ -22,12 +22,24 @@ class MeasurementSource {
   /// Body ground truth (seconds on the scenario clock). Complete once next() returned false.
   virtual std::vector<StampedPose> truth() const = 0;
   virtual std::vector<sim::FaultEvent> faults() const = 0;
+  /// Appends the body-truth samples not handed over yet (time order); at_end: next() has
+  /// returned false. The default hands over truth() once, at the end; the live simulator
+  /// streams them while it runs (the runner writes and compacts them as they come).
+  virtual void takeTruth(std::vector<StampedPose>& out, bool at_end) {
+    if (!at_end || truth_taken_) return;
+    const std::vector<StampedPose> all = truth();
+    out.insert(out.end(), all.begin(), all.end());
+    truth_taken_ = true;
+  }
   /// Progress in [0, 1].
   virtual double progress() const = 0;
   /// The live simulator (truth files, segmentation); null for recorded sources.
   virtual sim::Simulator* simulator() { return nullptr; }
   /// labels.csv of a recorded dataset (docs/dataset-format.md); empty when there is none.
   virtual std::string labelsPath() const { return {}; }
+
+ private:
+  bool truth_taken_ = false;
 };
 
 std::unique_ptr<MeasurementSource> makeSimSource(const sim::SimConfig& cfg);

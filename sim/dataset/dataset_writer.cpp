@@ -11,6 +11,7 @@
 #include "estimator/io/atomic_file.hpp"
 #include "estimator/io/dataset_format.hpp"
 #include "estimator/io/tum.hpp"
+#include "estimator/io/tum_writer.hpp"
 #include "sim/gnss/gnss_export.hpp"
 
 namespace gf::sim {
@@ -19,10 +20,9 @@ namespace {
 
 using dataset::formatDouble;
 
-std::ofstream openCsv(const fs::path& path, const char* header) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error(path.string() + ": cannot open for writing");
-  out << header << '\n';
+std::unique_ptr<AtomicOfstream> openCsv(const fs::path& path, const char* header) {
+  auto out = std::make_unique<AtomicOfstream>(path.string());  // throws when it cannot open
+  out->stream() << header << '\n';
   return out;
 }
 
@@ -81,7 +81,7 @@ void DatasetWriter::writeGnss(const GnssEpoch& e) {
     fs::create_directories(fs::path(dir_) / dataset::kGnssDir, ec);
     gnss_ = openCsv(fs::path(dir_) / dataset::kGnssEpochsFile, gnss::kGnssEpochsHeader);
   }
-  gnss::writeGnssEpochRows(gnss_, e);
+  gnss::writeGnssEpochRows(gnss_->stream(), e);
   gnss_epochs_.push_back(e);
   noteTime(e.t_ns);
   last_gnss_ = e.t_ns;
@@ -110,7 +110,7 @@ void DatasetWriter::writeImu(const ImuSample& s) {
                            formatDouble(s.gyro.y()) + ',' + formatDouble(s.gyro.z()) + ',' +
                            formatDouble(s.acc.x()) + ',' + formatDouble(s.acc.y()) + ',' +
                            formatDouble(s.acc.z()) + '\n';
-  imu_ << line;
+  imu_->stream() << line;
   noteTime(s.t_ns);
   last_imu_ = s.t_ns;
   ++n_imu_;
@@ -121,7 +121,7 @@ void DatasetWriter::writeWheel(const WheelSample& s) {
   const std::string line = std::to_string(s.t_ns) + ',' + formatDouble(s.v_mps) + ',' +
                            formatDouble(s.omega_radps) + ',' + std::to_string(s.ticks_left) +
                            ',' + std::to_string(s.ticks_right) + '\n';
-  wheel_ << line;
+  wheel_->stream() << line;
   noteTime(s.t_ns);
   last_wheel_ = s.t_ns;
   ++n_wheel_;
@@ -130,7 +130,11 @@ void DatasetWriter::writeWheel(const WheelSample& s) {
 void DatasetWriter::writePng(const std::string& rel, const cv::Mat& img) const {
   const std::vector<int> params{cv::IMWRITE_PNG_COMPRESSION, opt_.png_compression};
   const std::string path = (fs::path(dir_) / rel).string();
-  if (!cv::imwrite(path, img, params)) throw std::runtime_error(path + ": cannot write PNG");
+  std::vector<uchar> png;  // encoded, then written to a temporary name and renamed
+  if (!cv::imencode(".png", img, png, params)) throw std::runtime_error(path + ": cannot encode PNG");
+  writeFileAtomically(path, [&](std::ostream& o) {
+    o.write(reinterpret_cast<const char*>(png.data()), static_cast<std::streamsize>(png.size()));
+  });
 }
 
 void DatasetWriter::writeFrame(const RgbdFrame& f, const cv::Mat* segment) {
@@ -156,7 +160,7 @@ void DatasetWriter::writeFrame(const RgbdFrame& f, const cv::Mat* segment) {
     writePng(seg, *segment);
     ++n_segment_;
   }
-  rgbd_ << f.t_ns << ',' << rgb << ',' << depth << ',' << seg << '\n';
+  rgbd_->stream() << f.t_ns << ',' << rgb << ',' << depth << ',' << seg << '\n';
   noteTime(f.t_ns);
   last_rgbd_ = f.t_ns;
   ++n_rgbd_;
@@ -164,11 +168,10 @@ void DatasetWriter::writeFrame(const RgbdFrame& f, const cv::Mat* segment) {
 
 void DatasetWriter::writeTruth(const std::vector<TruthSample>& truth) {
   checkOpen();
-  std::vector<StampedPose> poses;
-  poses.reserve(truth.size());
-  for (const auto& s : truth) poses.push_back({toSec(s.t_ns), s.T_w_b});
-  writeTum((fs::path(dir_) / dataset::kTruthFile).string(), poses);
-  n_truth_ = poses.size();
+  TumWriter out((fs::path(dir_) / dataset::kTruthFile).string());  // streamed: no copy
+  for (const auto& s : truth) out.add({toSec(s.t_ns), s.T_w_b});
+  out.commit();
+  n_truth_ = truth.size();
 }
 
 void DatasetWriter::writeFaults(const std::vector<FaultEvent>& faults) {
@@ -182,12 +185,8 @@ void DatasetWriter::writeFaults(const std::vector<FaultEvent>& faults) {
 
 void DatasetWriter::finish() {
   checkOpen();
-  for (std::ofstream* s : {&imu_, &wheel_, &rgbd_, &gnss_}) {
-    if (!s->is_open()) continue;
-    s->flush();
-    if (!*s) throw std::runtime_error(dir_ + ": writing a CSV file failed (disk full?)");
-    s->close();
-  }
+  for (auto* s : {&imu_, &wheel_, &rgbd_, &gnss_})
+    if (*s) (*s)->commit();  // throws std::runtime_error when writing failed (disk full?)
   nlohmann::json j;
   j["format"] = dataset::kFormatName;
   j["version"] = dataset::kVersion;

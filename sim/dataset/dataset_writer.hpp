@@ -8,11 +8,13 @@
 
 #include <cstddef>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
+#include "estimator/io/atomic_stream.hpp"
 #include "estimator/types/calibration.hpp"
 #include "estimator/types/measurements.hpp"
 #include "sim/gnss/gnss_truth.hpp"
@@ -49,7 +51,9 @@ class DatasetWriter {
   /// approximate position of obs.rnx). Call once, before finish().
   void writeGnssTruth(const GnssTruthLog& log);
 
-  /// Closes the streams and writes dataset.json last. No write after this.
+  /// Publishes the CSVs (written under "<name>.tmp" until now) and writes dataset.json last:
+  /// a dataset without dataset.json is incomplete; every file is complete or absent (images
+  /// too: written to a temporary name and renamed). No write after this.
   void finish();
 
   std::size_t count() const { return n_imu_ + n_wheel_ + n_rgbd_ + n_gnss_; }
@@ -66,7 +70,8 @@ class DatasetWriter {
   std::string dir_;
   Calibration calib_;
   DatasetWriterOptions opt_;
-  std::ofstream imu_, wheel_, rgbd_, gnss_;  // gnss_ opened at the first epoch
+  // CSVs under temporary names until finish() (AtomicOfstream); gnss_ opened at the first epoch.
+  std::unique_ptr<AtomicOfstream> imu_, wheel_, rgbd_, gnss_;
   std::vector<GnssEpoch> gnss_epochs_;         // for obs.rnx at finish()
   Eigen::Vector3d gnss_approx_ecef_ = Eigen::Vector3d::Zero();
   double gnss_rate_hz_ = 1;

@@ -9,6 +9,7 @@
 #include "estimator/io/atomic_file.hpp"
 #include "estimator/io/dataset_format.hpp"
 #include "estimator/io/tum.hpp"
+#include "estimator/io/tum_writer.hpp"
 #include "sim/faults/fault_params.hpp"
 
 namespace gf::sim {
@@ -40,16 +41,16 @@ bool wheelSlipped(const WheelTruthSample& w, double slip) {
 
 void writeFrameTruth(const std::string& dir, const std::vector<TruthSample>& truth,
                      const Calibration& calib) {
+  // Streamed pose by pose (a 30 min run has 1.8 M physics-rate samples: no copies).
   const Pose T_b_i = calib.T_b_i, T_b_c = calib.T_b_i * calib.T_i_c;
-  std::vector<StampedPose> cam, imu;
-  cam.reserve(truth.size());
-  imu.reserve(truth.size());
+  TumWriter cam((fs::path(dir) / "groundtruth_cam.tum").string());
+  TumWriter imu((fs::path(dir) / "groundtruth_imu.tum").string());
   for (const TruthSample& s : truth) {
-    cam.push_back({toSec(s.t_ns), s.T_w_b * T_b_c});
-    imu.push_back({toSec(s.t_ns), s.T_w_b * T_b_i});
+    cam.add({toSec(s.t_ns), s.T_w_b * T_b_c});
+    imu.add({toSec(s.t_ns), s.T_w_b * T_b_i});
   }
-  writeTum((fs::path(dir) / "groundtruth_cam.tum").string(), cam);
-  writeTum((fs::path(dir) / "groundtruth_imu.tum").string(), imu);
+  cam.commit();
+  imu.commit();
 }
 
 void writeWheelTruth(const std::string& path, const std::vector<WheelTruthSample>& wheels) {
