@@ -123,7 +123,7 @@ Scenario loadScenario(const std::string& path, bool quick, const std::vector<std
     top.fail(root, "key 'route': expected at least one waypoint or command");
   const Checks& c = s.checks;
   if (c.accuracy.ate_rmse_max < 0 && c.accuracy.drift_pct_max < 0 && c.accuracy.rpe_1m_max < 0 &&
-      c.accuracy.ate_pct_max < 0 &&
+      c.accuracy.ate_pct_max < 0 && c.accuracy.enu_rmse_max < 0 &&
       c.init.mode.empty() && c.init.time_max_s < 0 && c.baselines.must_beat.empty() &&
       c.detections.empty())
     top.fail(root, "key 'checks': expected at least one check (a scenario that cannot fail checks nothing)");

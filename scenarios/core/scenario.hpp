@@ -18,6 +18,8 @@ struct AccuracyCheck {
   double drift_pct_max = -1;   // final position error as % of distance; < 0: not checked
   double ate_pct_max = -1;     // ATE RMSE as % of the distance travelled; < 0: not checked
   double rpe_1m_max = -1;      // RPE translation RMSE over 1 m segments, m; < 0: not checked
+  double enu_rmse_max = -1;    // GNSS: RMSE of trajectory_enu.tum vs groundtruth_enu.tum, no
+                               // alignment (the frame is global), m; < 0: not checked
   std::string align = "se3";   // se3 | sim3 | posyaw | none
 };
 

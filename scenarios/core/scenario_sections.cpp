@@ -137,6 +137,7 @@ void parseChecks(StrictMap m, Checks& out) {
     a.getInRange("drift_pct_max", out.accuracy.drift_pct_max, 0.0, 1e6);
     a.getInRange("ate_pct_max", out.accuracy.ate_pct_max, 0.0, 1e6);
     a.getInRange("rpe_1m_max", out.accuracy.rpe_1m_max, 0.0, 1e6);
+    a.getInRange("enu_rmse_max", out.accuracy.enu_rmse_max, 0.0, 1e6);
     a.get("align", out.accuracy.align);
     const auto& al = out.accuracy.align;
     if (al != "se3" && al != "sim3" && al != "posyaw" && al != "none")

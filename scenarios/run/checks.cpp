@@ -37,6 +37,8 @@ std::vector<CheckResult> evaluateChecks(const Checks& checks, const nlohmann::js
     out.push_back(upperBound("accuracy.ate_pct", field(metrics, "ate_pct"), a.ate_pct_max, "%"));
   if (a.rpe_1m_max >= 0)
     out.push_back(upperBound("accuracy.rpe_1m_m", field(metrics, "rpe_1m_m"), a.rpe_1m_max, "m"));
+  if (a.enu_rmse_max >= 0)
+    out.push_back(upperBound("accuracy.enu_rmse_m", field(metrics, "enu_rmse_m"), a.enu_rmse_max, "m"));
   if (!checks.init.mode.empty()) {
     const auto mode = field(metrics, "init_mode");
     CheckResult r{"init.mode", mode, checks.init.mode, false, ""};

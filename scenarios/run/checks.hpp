@@ -22,7 +22,8 @@ struct CheckResult {
   }
 };
 
-/// `metrics` holds ate_rmse_m, drift_pct, rpe_1m_m, init_mode, init_time_s (any may be null);
+/// `metrics` holds ate_rmse_m, drift_pct, rpe_1m_m, enu_rmse_m (GNSS), init_mode, init_time_s
+/// (any may be null);
 /// `baselines` maps name -> {"ate_rmse_m": ...}.
 std::vector<CheckResult> evaluateChecks(const Checks& checks, const nlohmann::json& metrics,
                                         const nlohmann::json& baselines);

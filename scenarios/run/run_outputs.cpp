@@ -64,7 +64,10 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
   eval::EvalResult est_eval;
   nlohmann::json metrics = accuracyMetrics(rec.truth, rec.estimate, align, &est_eval);
   metrics.update(initMetrics(rec.events));
-  if (gnss) metrics["enu"] = accuracyMetrics(rec.truth, rec.estimate_enu, eval::AlignMode::NONE);
+  if (gnss) {
+    metrics["enu"] = accuracyMetrics(rec.truth, rec.estimate_enu, eval::AlignMode::NONE);
+    metrics["enu_rmse_m"] = metrics["enu"].contains("ate_rmse_m") ? metrics["enu"]["ate_rmse_m"] : nlohmann::json();
+  }
   metrics["events"] = rec.event_count;
   if (!rec.map_metrics.is_null()) metrics.update(rec.map_metrics);
   if (!s.checks.detections.empty()) {

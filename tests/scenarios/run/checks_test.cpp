@@ -18,6 +18,17 @@ TEST(Checks, UpperBoundsPassAndFail) {
   EXPECT_FALSE(r[1].passed);
 }
 
+TEST(Checks, EnuRmseBoundWithoutGnssFusionFails) {
+  Checks c;
+  c.accuracy.enu_rmse_max = 1.0;
+  const auto ok = evaluateChecks(c, {{"enu_rmse_m", 0.7}}, nlohmann::json::object());
+  ASSERT_EQ(ok.size(), 1u);
+  EXPECT_EQ(ok[0].name, "accuracy.enu_rmse_m");
+  EXPECT_TRUE(ok[0].passed);
+  EXPECT_FALSE(evaluateChecks(c, {{"enu_rmse_m", 1.2}}, nlohmann::json::object())[0].passed);
+  EXPECT_FALSE(evaluateChecks(c, {{"enu_rmse_m", nullptr}}, nlohmann::json::object())[0].passed);
+}
+
 TEST(Checks, MissingValueFails) {
   Checks c;
   c.accuracy.ate_rmse_max = 0.1;
