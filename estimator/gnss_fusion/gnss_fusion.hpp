@@ -25,6 +25,7 @@
 #include "estimator/backend/state.hpp"
 #include "estimator/factors/marginalization.hpp"
 #include "estimator/gnss/ephemeris.hpp"
+#include "estimator/gnss_fusion/anchor_filter.hpp"
 #include "estimator/gnss_fusion/global_init.hpp"
 #include "estimator/types/event.hpp"
 #include "estimator/types/pose.hpp"
@@ -73,6 +74,7 @@ class GnssFusion {
     gnss_fusion::PreparedEpoch prepared;
     std::map<int, double> clock_seed;      // median pseudorange residual per clock group, m
     bool in_problem = false;               // its factors are in the last solve
+    bool filtered = false;                 // processed by the anchor filter path
   };
   struct FrameClock {
     double bias[gnss_fusion::kClockGroups] = {0, 0, 0, 0};  // c * clock bias per group, m
@@ -94,6 +96,13 @@ class GnssFusion {
   void addClockFactors(ceres::Problem& p, Window& w, const std::vector<int>& groups);
   void ensureClocks(const Window& w, const std::vector<int>& groups, const Buffered* seed);
   bool lowSpeed(const Window& w);
+  // gnss_fusion_filter.cpp (pose_coupling = false)
+  void filterEpochs(const Window& w);
+  void filterOne(Buffered& b, const Window& w, std::size_t i, double u);
+  bool lowSpeedAt(TimeNs t, double speed_mps);
+  void emitEpoch(const Buffered& b, const char* gated, double speed_mps, const gnss_fusion::AnchorUpdate* u);
+  void startFilter(const gnss_fusion::GlobalInitResult& r, TimeNs t_last, const Eigen::Vector3d& p_w_last);
+  void checkReinit(TimeNs t, int screened, const gnss_fusion::AnchorUpdate& u);
   // gnss_fusion_state.cpp
   void tryGlobalInit(const Window& w);
   void trackDegraded(TimeNs t_newest);
@@ -119,6 +128,11 @@ class GnssFusion {
   bool degraded_ = false;
   TimeNs last_usable_t_ = -1;             // last epoch with >= 1 usable satellite
   std::vector<Event> events_;
+  // anchor filter path
+  gnss_fusion::AnchorFilter filter_;
+  Eigen::Vector3d last_p_w_ = Eigen::Vector3d::Zero();  // antenna at the last filtered epoch, m
+  TimeNs last_update_t_ = -1;             // last epoch that updated the filter
+  int gated_run_ = 0;                     // epochs in a row with all satellites gated
 };
 
 }  // namespace gf

@@ -11,7 +11,9 @@ namespace {
   X(min_cn0_dbhz) X(use_residual_check) X(residual_max_m) X(residual_sigmas)                  \
   X(use_lowspeed_gate) X(lowspeed_mps) X(degraded_after_s) X(pr_sigma_m) X(dopp_sigma_mps)   \
   X(huber_pr) X(clock_bias_rw_m) X(clock_drift_rw_mps) X(anchor_prior_m) X(yaw_prior_rad)    \
-  X(use_doppler) X(init_min_epochs) X(init_span_s) X(init_min_distance_m) X(reinit_outage_s)
+  X(use_doppler) X(init_min_epochs) X(init_span_s) X(init_min_distance_m) X(reinit_outage_s)  \
+  X(pose_coupling) X(anchor_rw_h_m) X(anchor_rw_v_m) X(yaw_rw_rad) X(innovation_sigmas)        \
+  X(reinit_gated_epochs)
 
 }  // namespace
 
@@ -31,6 +33,10 @@ void loadGnssFusionOptions(StrictMap& m, GnssFusionOptions& o) {
   positive("anchor_prior_m", o.anchor_prior_m);
   positive("yaw_prior_rad", o.yaw_prior_rad);
   positive("init_span_s", o.init_span_s);
+  positive("anchor_rw_h_m", o.anchor_rw_h_m);
+  positive("anchor_rw_v_m", o.anchor_rw_v_m);
+  positive("yaw_rw_rad", o.yaw_rw_rad);
+  positive("innovation_sigmas", o.innovation_sigmas);
   if (o.elevation_mask_deg < -90 || o.elevation_mask_deg > 90)
     m.fail(m.node(), "key '" + m.keyPath("elevation_mask_deg") + "': must be in [-90, 90]");
   if (o.init_min_epochs < 2)

@@ -18,6 +18,12 @@ struct GnssFusionOptions {
   std::string nav_file;                 // RINEX nav file (absolute, or relative to the working
                                         // directory); "" = set by Estimator::setGnssNavigation
   std::vector<double> antenna_in_imu_m = {0, 0, 0};  // antenna position in the IMU frame, m
+  // Coupling. false (default): the anchor filter (anchor_filter.hpp) estimates anchor, yaw and
+  // receiver clocks from the raw pseudoranges/Dopplers at the local antenna states, and never
+  // moves the local poses. true: pseudorange/Doppler factors on the window poses in the
+  // sliding-window solve (GVINS-style); measured on campus_opensky: the GNSS vertical then
+  // pulls the local z (quick local ATE 0.69 m vs 0.127 m without GNSS).
+  bool pose_coupling = false;
   // --- screening (each with a switch) ---
   bool use_elevation_mask = true;
   double elevation_mask_deg = 30.0;     // deg (paper: 30)
@@ -33,22 +39,32 @@ struct GnssFusionOptions {
   double residual_sigmas = 5.0;         // ... or above this many modelled stds (the larger)
   // --- gating ---
   bool use_lowspeed_gate = true;
-  double lowspeed_mps = 0.3;            // mean horizontal window speed below -> no factors, m/s
+  double lowspeed_mps = 0.3;            // horizontal speed at the epoch below -> not used, m/s
+                                        // (pose_coupling: mean speed of the window)
   double degraded_after_s = 1.5;        // no usable satellite for this long -> gnss_degraded, s
   // --- weights ---
   double pr_sigma_m = 1.0;              // zenith code std, m: sigma^2 = pr_std^2 + (s/sin el)^2
   double dopp_sigma_mps = 0.1;          // zenith range-rate std, m/s (same elevation model)
   double huber_pr = 1.0;                // Huber loss on whitened pseudorange residuals
-  double clock_bias_rw_m = 0.5;         // bias-drift consistency std, m/sqrt(s)
-  double clock_drift_rw_mps = 0.1;      // drift smoothness std, m/s/sqrt(s)
+  // Receiver clock noise: a TCXO (Brown & Hwang h0 = 2e-19, h-2 = 2e-20, the sim's model):
+  // c * sqrt(h0 / 2) = 0.095 m/sqrt(s), c * sqrt(2 pi^2 h-2) = 0.19 m/s/sqrt(s).
+  double clock_bias_rw_m = 0.1;         // bias-drift consistency std, m/sqrt(s)
+  double clock_drift_rw_mps = 0.2;      // drift smoothness std, m/s/sqrt(s)
   double anchor_prior_m = 0.3;          // prior on the anchor from the previous solve, m
   double yaw_prior_rad = 0.01;          // prior on the yaw from the previous solve, rad
   bool use_doppler = true;              // Doppler factors
+  // --- anchor filter (pose_coupling = false) ---
+  double anchor_rw_h_m = 0.03;          // horizontal anchor random walk, m / sqrt(m travelled)
+  double anchor_rw_v_m = 0.01;          // vertical anchor random walk, m / sqrt(m travelled)
+  double yaw_rw_rad = 0.002;            // yaw random walk, rad / sqrt(m travelled)
+  double innovation_sigmas = 4.0;       // normalized innovation above -> satellite rejected
+  int reinit_gated_epochs = 3;          // epochs in a row with >= 4 satellites all rejected by
+                                        // the innovation test -> re-initialization (diverged)
   // --- global initialization ---
   int init_min_epochs = 8;              // epochs with a local state and an SPP fix
   double init_span_s = 15.0;            // epochs of the last this many seconds are used, s
   double init_min_distance_m = 3.0;     // local travel over those epochs, m
-  double reinit_outage_s = 30.0;        // no GNSS factors this long -> re-run the init, s
+  double reinit_outage_s = 30.0;        // no GNSS update this long -> re-initialization, s
 };
 
 /// Read the `gnss` map (strict, range-checked). Does not call m.finish().

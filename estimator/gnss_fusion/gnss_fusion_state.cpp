@@ -20,6 +20,7 @@ void GnssFusion::afterSolve(const Window& w) {
     b.p_w = antennaLocal(w, i, u, &b.v_w);
     b.has_local = true;
   }
+  if (!opt_.pose_coupling) filterEpochs(w);
   if (initialized_) {
     AnchorState a = cur_;
     a.yaw = yaw_block_[0];
@@ -59,6 +60,7 @@ void GnssFusion::tryGlobalInit(const Window& w) {
     return;
   }
   initialized_ = true;
+  if (!opt_.pose_coupling) startFilter(r, samples.back().epoch.t_ns, samples.back().p_w);
   cur_.ref = r.ref;
   cur_.anchor = r.anchor_enu;
   yaw_block_[0] = r.yaw_rad;
@@ -107,7 +109,7 @@ std::vector<std::pair<TimeNs, Pose>> GnssFusion::toEnu(const std::vector<std::pa
 }
 
 void GnssFusion::addMarginalization(MarginalizationInfo& info, Window& w, MargTerms& keep) {
-  if (!initialized_ || w.size() < 2) return;
+  if (!initialized_ || w.size() < 2 || !opt_.pose_coupling) return;
   auto i0 = clocks_.find(w[0].id);
   if (i0 == clocks_.end()) return;
   FrameClock& c0 = i0->second;

@@ -21,6 +21,17 @@ const char* rejectName(Reject r) {
   return "?";
 }
 
+const char* systemLetter(GnssSystem s) {
+  switch (s) {
+    case GnssSystem::GPS: return "G";
+    case GnssSystem::Galileo: return "E";
+    case GnssSystem::BeiDou: return "C";
+    case GnssSystem::GLONASS: return "R";
+    case GnssSystem::QZSS: return "J";
+  }
+  return "?";
+}
+
 int clockGroup(GnssSystem s) {
   switch (s) {
     case GnssSystem::GPS:

@@ -18,6 +18,8 @@ namespace gf::gnss_fusion {
 
 enum class Reject { None, NoEphemeris, Elevation, Std, Track, Cn0, Residual };
 const char* rejectName(Reject r);
+/// RINEX letter of a constellation ("G", "E", "C", "R", "J").
+const char* systemLetter(GnssSystem s);
 
 /// Clock group of a constellation (QZSS shares GPS's receiver clock), as an index 0..3.
 int clockGroup(GnssSystem s);
