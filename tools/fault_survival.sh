@@ -10,6 +10,8 @@
 #              or an ATE RMSE > 1 m without any reset event (silent divergence)
 #   survived   poses throughout, finite, no reset (ATE RMSE shown)
 # Usage: tools/fault_survival.sh [out dir, default /tmp/gf_survival] [jobs, default 2]
+#   ROWS="push imu_dropout" tools/fault_survival.sh ...   re-runs only those rows (the others
+#   read "not run (time)" unless their sweep is already in the out dir); GF_BIN picks the binary.
 # Writes OUT/fault-survival.md (copy it to docs/fault-survival.md).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -63,6 +65,7 @@ cells=(
 )
 for c in "${cells[@]}"; do
   IFS='|' read -r type key vals <<<"$c"
+  [ -n "${ROWS:-}" ] && [[ " $ROWS " != *" $type "* ]] && continue
   dur=30; case "$key" in end) dur=50 ;; esac
   base "$dur" "$type" 11 >"$out/$type.yaml"
   [ -f "$out/$type/sweep.json" ] && continue

@@ -1,5 +1,6 @@
 // Estimator steps: initialization, optimization, outlier rejection, failure detection, reset
 // and window sliding (the per-frame flow lives in estimator.cpp).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -123,9 +124,12 @@ void Estimator::alignWorld() {
   const Pose T_w_b0 = bodyPose(window_.front());
   double yaw_target = 0;
   Eigen::Vector3d p_target = Eigen::Vector3d::Zero();
-  if (!online_.empty()) {
-    yaw_target = yawOf(online_.back().second.q);
-    p_target = online_.back().second.p;
+  if (!online_.empty() || !fb_.propagated.empty()) {  // after a reset: the pose published
+    TimeNs t_anchor = 0;                               // last before this window (dead
+    const Pose T = lastPublishedImuPose(window_.front().t_ns, &t_anchor) *  // reckoned or not)
+                   calib_.T_b_i.inverse();
+    yaw_target = yawOf(T.q);
+    p_target = T.p;
   }
   const Eigen::Quaterniond C(Eigen::AngleAxisd(yaw_target - yawOf(T_w_b0.q), Eigen::Vector3d::UnitZ()));
   for (std::size_t k = 0; k < window_.size(); ++k) {
@@ -192,6 +196,26 @@ std::string Estimator::detectFailure(const Pose& prev_newest) const {
   return "";
 }
 
+std::string Estimator::detectInconsistency() {
+  // A ground robot does not fly: an optimized speed above the bound, or well above the wheel
+  // speed for a sustained time (the wheel factor dropped as anomalous and nothing else holding
+  // the IMU propagation), is a divergence, not motion.
+  const Frame& f = window_.back();
+  const double speed = f.v().norm();
+  if (speed > opt_.fail_max_speed_mps) return "speed_bound";
+  if (!opt_.use_wheel || f.wheel_raw.size() < 2 || window_.size() < 2) {
+    fb_.wheel_excess_s = 0;
+    return "";
+  }
+  double wheel = 0;  // the largest wheel speed of the interval, m/s
+  for (const WheelSample& w : f.wheel_raw) wheel = std::max(wheel, std::abs(w.v_mps));
+  if (speed > wheel + opt_.fail_wheel_excess_mps)
+    fb_.wheel_excess_s += toSec(f.t_ns - window_[window_.size() - 2].t_ns);
+  else
+    fb_.wheel_excess_s = 0;
+  return fb_.wheel_excess_s > opt_.fail_wheel_excess_s ? "wheel_inconsistent" : "";
+}
+
 void Estimator::reset(const std::string& reason) {
   emit(window_.back().t_ns, "reset", {{"reason", reason}});
   // Keep what the frames looked like before the failing solve (their online estimates).
@@ -205,6 +229,7 @@ void Estimator::reset(const std::string& reason) {
   stationary_ = false;
   still_count_ = 0;
   init_start_ns_ = -1;
+  fb_.wheel_excess_s = 0;
 }
 
 void Estimator::recordFinal(const Frame& f) { final_[f.t_ns] = bodyPose(f); }
