@@ -65,6 +65,15 @@ fail_max_ba: 2.5               # m/s^2
 fail_max_bg: 1.0               # rad/s
 fail_max_jump_m: 5.0           # m
 fail_min_features: 8
+fail_max_speed_mps: 3.0        # |v| above -> reset, m/s
+fail_wheel_excess_mps: 1.0     # |v| above the wheel speed by this (m/s) ...
+fail_wheel_excess_s: 1.0       # ... for longer than this (s) -> reset
+
+# sensor outages: dead reckoning while the camera / IMU is out, IMU gap detection
+dead_reckoning: true
+camera_lost_periods: 1.5       # no image for this many frame periods -> camera_lost
+camera_gap_reset_s: 10.0       # longer camera gap -> reset and re-initialization, s
+imu_gap_max_s: 0.1             # IMU sample gap above -> imu_lost, frame dropped, reset, s
 
 # corner cases (estimator/monitors)
 # Motion classifier: stationary when >= 2 of {IMU GLRT G < beta, wheel displacement per image

@@ -42,7 +42,8 @@ Estimator::Estimator(const EstimatorOptions& opt, const Calibration& calib)
       imu_noise_(noiseFrom(opt, calib)),
       cam_(calib.cam),
       tracker_(opt.tracker, cam_),
-      fm_(FeatureManagerOptions{opt.min_depth_m, opt.max_depth_m, opt.use_depth, 1.0}) {
+      fm_(FeatureManagerOptions{opt.min_depth_m, opt.max_depth_m, opt.use_depth, 1.0}),
+      fb_(calib.T_i_o) {
   validate(opt_);
   wheel_opt_.use_imu_gyro = opt.imu_gyro_for_wheel;
   wheel_opt_.v_n = opt.wheel_v_n >= 0 ? opt.wheel_v_n : calib.wheel_v_n;
@@ -90,12 +91,14 @@ void Estimator::feedImu(const ImuSample& s) {
 void Estimator::feedWheel(const WheelSample& s) {
   if (!wheel_buf_.empty() && s.t_ns <= wheel_buf_.back().t_ns) return;
   wheel_buf_.push_back(s);
+  fallbackOnWheel(s);
 }
 
 void Estimator::feedFrame(const RgbdFrame& f) {
   Pending p;
   p.t_ns = f.t_ns;
   p.image = f;
+  noteFrameFed(f.t_ns);
   pending_.push_back(std::move(p));
   processPending();
 }
@@ -104,6 +107,7 @@ void Estimator::feedFeatures(const FrameFeatures& ff) {
   Pending p;
   p.t_ns = ff.t_ns;
   p.features = ff;
+  noteFrameFed(ff.t_ns);
   pending_.push_back(std::move(p));
   processPending();
 }
@@ -121,6 +125,8 @@ void Estimator::processPending() {
     Pending p = std::move(pending_.front());
     pending_.pop_front();
     if (!window_.empty() && p.t_ns <= window_.back().t_ns) continue;  // stale image
+    if (dropForImuGap(p)) continue;  // estimator_fallback.cpp
+    beforeFrame(p.t_ns);
     processOne(p);
   }
 }
@@ -286,7 +292,8 @@ void Estimator::afterFeatures(std::unique_ptr<Frame> f, const FrameFeatures& ff,
     rejectDynamic(ff);
     solve_ms = optimize();
     removeOutliers();
-    const std::string why = detectFailure(prev);
+    std::string why = detectFailure(prev);
+    if (why.empty()) why = detectInconsistency();
     if (!why.empty()) reset(why);
   }
   if (initialized_) {
@@ -304,6 +311,7 @@ void Estimator::afterFeatures(std::unique_ptr<Frame> f, const FrameFeatures& ff,
 
 std::vector<std::pair<TimeNs, Pose>> Estimator::trajectory() const {
   std::map<TimeNs, Pose> all = final_;
+  all.insert(fb_.propagated.begin(), fb_.propagated.end());  // dead-reckoned (outages)
   if (initialized_)
     for (std::size_t k = 0; k < window_.size(); ++k) all[window_[k].t_ns] = bodyPose(window_[k]);
   return {all.begin(), all.end()};

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "estimator/backend/estimator_options.hpp"
+#include "estimator/backend/fallback_state.hpp"
 #include "estimator/backend/feature_manager.hpp"
 #include "estimator/backend/problem_builder.hpp"
 #include "estimator/backend/state.hpp"
@@ -123,12 +124,23 @@ class Estimator {
   double optimize();  // returns solve ms; adds assembly time to build_ms_
   void removeOutliers();
   std::string detectFailure(const Pose& prev_newest) const;
+  std::string detectInconsistency();  // speed bound, sustained speed above the wheel speed
   void reset(const std::string& reason);
   void slide(bool second_is_keyframe);
   void mergeIntoNext(std::size_t k);
   void recordFinal(const Frame& f);
   Pose bodyPose(const Frame& f) const;
   void emit(TimeNs t, const std::string& type, nlohmann::json data);
+  // estimator_fallback.cpp: camera / IMU outages, dead reckoning
+  void noteFrameFed(TimeNs t);
+  void setImuLost(bool lost, TimeNs t);
+  bool imuCovers(TimeNs t0, TimeNs t1) const;  // no IMU sample gap > imu_gap_max_s in [t0, t1]
+  bool dropForImuGap(const Pending& p);        // true: image dropped (IMU out), window reset
+  void beforeFrame(TimeNs t);                  // camera_recovered, camera_gap reset
+  Pose lastPublishedImuPose(TimeNs t, TimeNs* t_pose) const;  // online or dead-reckoned, <= t
+  void startDeadReckoning(TimeNs t_now);
+  double deadReckoningYawRate(const WheelSample& s) const;
+  void fallbackOnWheel(const WheelSample& s);
 
   EstimatorOptions opt_;
   Calibration calib_;
@@ -160,6 +172,7 @@ class Estimator {
   std::vector<FrameTiming> timings_;
   double build_ms_ = 0, marg_ms_ = 0;  // of the frame being processed
   std::unique_ptr<GnssFusion> gnss_;   // tightly-coupled GNSS (null when off)
+  FallbackState fb_;                   // sensor outages and inconsistency checks
 };
 
 }  // namespace gf

@@ -18,7 +18,9 @@ namespace {
   X(init_still_gyr_max)    \
   X(init_still_wheel_mps) X(init_still_parallax_px) X(init_still_time_s)                     \
   X(init_visual_min_frames) X(init_min_depth_points) X(fail_max_ba) X(fail_max_bg)           \
-  X(fail_max_jump_m) X(fail_min_features) X(use_zupt) X(zupt_glrt_threshold)                \
+  X(fail_max_jump_m) X(fail_min_features) X(fail_max_speed_mps) X(fail_wheel_excess_mps)        \
+  X(fail_wheel_excess_s) X(dead_reckoning) X(camera_lost_periods) X(camera_gap_reset_s)      \
+  X(imu_gap_max_s) X(use_zupt) X(zupt_glrt_threshold)                \
   X(zupt_wheel_disp_m) X(zupt_parallax_px) X(zupt_min_frames) X(zupt_vel_sigma) X(zupt_pos_sigma)               \
   X(zupt_rot_sigma) X(use_wheel_anomaly) X(wheel_anomaly_m) X(wheel_anomaly_ref_dt_s) X(wheel_anomaly_horizon_s) X(wheel_anomaly_excess_mps) X(wheel_anomaly_excess_still_mps) X(wheel_anomaly_min_last_m)        \
   X(use_consistency_check) X(dynamic_reproj_px) X(dynamic_err3d_m) X(use_depth_validation)   \
@@ -67,6 +69,10 @@ void validate(const EstimatorOptions& o) {
        "zupt sigmas must be > 0");
   need(o.dynamic_reproj_px > 0 && o.dynamic_err3d_m > 0, "dynamic thresholds must be > 0");
   need(o.wheel_anomaly_m > 0 && o.wheel_anomaly_ref_dt_s > 0, "wheel anomaly options must be > 0");
+  need(o.fail_max_speed_mps > 0 && o.fail_wheel_excess_mps > 0 && o.fail_wheel_excess_s > 0,
+       "fail_max_speed_mps, fail_wheel_excess_mps and fail_wheel_excess_s must be > 0");
+  need(o.camera_lost_periods > 1 && o.camera_gap_reset_s > 0 && o.imu_gap_max_s > 0,
+       "camera_lost_periods must be > 1, camera_gap_reset_s and imu_gap_max_s > 0");
   need(o.init_wheel_min_frames >= 3 && o.init_wheel_min_frames <= o.window_size + 1,
        "init_wheel_min_frames must be in [3, window_size + 1]");
 }

@@ -63,6 +63,14 @@ struct EstimatorOptions {
   double fail_max_bg = 1.0;            // |bg| above -> reset, rad/s
   double fail_max_jump_m = 5.0;        // translation between two frames above -> reset, m
   int fail_min_features = 8;           // fewer landmarks AND no wheel -> reset
+  double fail_max_speed_mps = 3.0;     // |v| above -> reset (a ground robot; routes <= 1.2), m/s
+  double fail_wheel_excess_mps = 1.0;  // |v| above the interval's wheel speed by more than
+  double fail_wheel_excess_s = 1.0;    // this (m/s) for longer than this (s) -> reset
+  // --- sensor outages (backend/estimator_fallback.cpp) ---
+  bool dead_reckoning = true;          // wheel (+ gyro) poses while the camera / IMU is out
+  double camera_lost_periods = 1.5;    // no image for this many frame periods -> camera_lost
+  double camera_gap_reset_s = 10.0;    // camera gap above -> reset, re-initialization, s
+  double imu_gap_max_s = 0.1;          // IMU sample gap above -> imu_lost (reset), s
   // --- corner cases (estimator/monitors) ---
   // Motion classifier / ZUPT: stationary when >= 2 of {IMU GLRT < beta, wheel displacement
   // per image < eta, mean parallax < theta} (see monitors/motion_classifier.hpp for the choice).
