@@ -1,15 +1,29 @@
 #include "estimator/mapping/dense_map.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "estimator/mapping/free_space.hpp"
 
 namespace gf {
+namespace {
+
+VoxelMap::CarveRule carveRule(const MapOptions& o) {
+  VoxelMap::CarveRule r;
+  r.max_miss_ratio = o.max_miss_ratio;
+  r.max_miss_run = o.max_miss_run;
+  r.transient_span = static_cast<std::uint32_t>(std::lround(o.transient_span_s * 100));  // 10 ms stamps
+  r.transient_misses = o.transient_misses;
+  return r;
+}
+
+}  // namespace
 
 DenseMap::DenseMap(const MapOptions& o, const CameraIntrinsics& cam)
     : opt_(o), cam_(cam), rays_(cam_, o.pixel_stride), map_(o.voxel_size_m, o.max_voxels) {
   validate(opt_);
+  if (opt_.free_cell_m > 0) free_ = std::make_unique<FreeSpaceGrid>(opt_.free_cell_m);
 }
 
 void DenseMap::apply(const Submap& s, bool add) {
@@ -18,21 +32,39 @@ void DenseMap::apply(const Submap& s, bool add) {
   const Eigen::Vector3f t = s.T_w_c.p.cast<float>();
   for (const CloudPoint& p : s.pts) {
     const Eigen::Vector3f p_w = R * p.p_c + t;
-    if (add) map_.add(p_w, p.rgb, p.weight);
-    else map_.remove(p_w, p.rgb, p.weight);
+    if (!add) {
+      map_.remove(p_w, p.rgb, p.weight);
+      continue;
+    }
+    Voxel* v = map_.add(p_w, p.rgb, p.weight, s.stamp);
+    if (!v || v->hits != 1 || !free_) continue;
+    // New here: earlier keyframes that saw this space empty count as misses.
+    const std::uint16_t seen_empty = free_->freeCount(p_w);
+    if (seen_empty > v->misses) {
+      v->misses = seen_empty;
+      ++born_carved_;
+    }
   }
+}
+
+std::uint32_t DenseMap::stampOf(TimeNs t_ns) {
+  if (keyframes_ == 0) t0_ns_ = t_ns;
+  const double ticks = std::floor(static_cast<double>(t_ns - t0_ns_) * 1e-7);  // 10 ms
+  return static_cast<std::uint32_t>(std::clamp(ticks, 0.0, 4.0e9));
 }
 
 void DenseMap::fuseKeyframe(std::uint64_t id, const RgbdFrame& f, const Pose& T_w_c) {
   if (live_.count(id)) throw std::invalid_argument("DenseMap::fuseKeyframe: keyframe id fused twice");
   const std::vector<CloudPoint> pts = extractPoints(f, rays_, opt_, &last_filter_);
-  carved_ += carveFreeSpace(map_, f.depth, cam_, T_w_c, opt_);
-  Submap s{T_w_c, voxelAverage(pts, T_w_c, opt_.voxel_size_m)};
+  const cv::Mat carve_depth = carvingDepth(f.depth, cam_, opt_);
+  carved_ += carveFreeSpace(map_, carve_depth, cam_, T_w_c, opt_);
+  Submap s{T_w_c, voxelAverage(pts, T_w_c, opt_.voxel_size_m), stampOf(f.t_ns)};
   apply(s, true);
+  if (free_) free_->markFree(carve_depth, cam_, T_w_c, opt_);  // after: not against itself
   live_.emplace(id, std::move(s));
   ++keyframes_;
   if (opt_.prune_every > 0 && keyframes_ % static_cast<std::size_t>(opt_.prune_every) == 0)
-    pruned_ += map_.prune(opt_.max_miss_ratio, opt_.max_miss_run, 2);
+    pruned_ += map_.prune(carveRule(opt_), 2);
 }
 
 bool DenseMap::updatePose(std::uint64_t id, const Pose& T_w_c) {
@@ -58,7 +90,7 @@ std::vector<std::uint64_t> DenseMap::liveIds() const {
 }
 
 std::vector<MapPoint> DenseMap::points() const {
-  return map_.points(opt_.min_observations, opt_.max_miss_ratio, opt_.max_miss_run);
+  return map_.points(opt_.min_observations, carveRule(opt_));
 }
 
 DenseMap::Stats DenseMap::stats() const {
@@ -72,7 +104,9 @@ DenseMap::Stats DenseMap::stats() const {
   s.moves = moves_;
   s.carved = carved_;
   s.pruned = pruned_;
-  s.memory_bytes = map_.memoryBytes();
+  s.born_carved = born_carved_;
+  s.free_cells = free_ ? free_->cells() : 0;
+  s.memory_bytes = map_.memoryBytes() + (free_ ? free_->memoryBytes() : 0);
   for (const auto& kv : live_) s.memory_bytes += kv.second.pts.capacity() * sizeof(CloudPoint);
   return s;
 }

@@ -19,9 +19,11 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <vector>
 
 #include "estimator/frontend/camera_model.hpp"
+#include "estimator/mapping/free_space_grid.hpp"
 #include "estimator/mapping/keyframe_cloud.hpp"
 #include "estimator/mapping/map_options.hpp"
 #include "estimator/mapping/voxel_map.hpp"
@@ -42,6 +44,8 @@ class DenseMap {
     std::size_t moves = 0;          // re-fusions after a pose update
     std::size_t carved = 0;         // voxel misses counted by free-space carving
     std::size_t pruned = 0;         // voxels deleted as carved away
+    std::size_t free_cells = 0;     // free-space memory cells seen empty
+    std::size_t born_carved = 0;    // new voxels that started with misses (space seen empty)
     std::size_t memory_bytes = 0;   // voxel map + live sub-maps (approximate)
   };
 
@@ -71,16 +75,20 @@ class DenseMap {
   struct Submap {
     Pose T_w_c;
     std::vector<CloudPoint> pts;  // camera frame
+    std::uint32_t stamp = 0;      // keyframe time, 10 ms units since the first keyframe
   };
+  std::uint32_t stampOf(TimeNs t_ns);
   void apply(const Submap& s, bool add);
 
   MapOptions opt_;
   CameraModel cam_;
   RayTable rays_;
   VoxelMap map_;
+  std::unique_ptr<FreeSpaceGrid> free_;  // null when free_cell_m == 0
   std::map<std::uint64_t, Submap> live_;
   DepthFilterStats last_filter_;
-  std::size_t keyframes_ = 0, moves_ = 0, carved_ = 0, pruned_ = 0;
+  std::size_t keyframes_ = 0, moves_ = 0, carved_ = 0, pruned_ = 0, born_carved_ = 0;
+  TimeNs t0_ns_ = 0;  // time of the first fused keyframe (stamps count from it)
 };
 
 }  // namespace gf

@@ -75,10 +75,13 @@ cv::Mat carvingDepth(const cv::Mat& depth_mm, int stride, float no_return_m) {
   return out;
 }
 
-std::size_t carveFreeSpace(VoxelMap& map, const cv::Mat& depth_mm, const CameraModel& cam,
-                           const Pose& T_w_c, const MapOptions& o) {
+cv::Mat carvingDepth(const cv::Mat& depth_mm, const CameraModel& cam, const MapOptions& o) {
   const float no_return = o.carve_no_return ? static_cast<float>(cam.intrinsics().depth_max_m) : 0.f;
-  const cv::Mat depth = carvingDepth(depth_mm, o.carve_stride, no_return);
+  return carvingDepth(depth_mm, o.carve_stride, no_return);
+}
+
+std::size_t carveFreeSpace(VoxelMap& map, const cv::Mat& depth, const CameraModel& cam,
+                           const Pose& T_w_c, const MapOptions& o) {
   double dmax = 0;
   cv::minMaxLoc(depth, nullptr, &dmax);
   if (dmax <= 0) return 0;

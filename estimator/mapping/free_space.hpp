@@ -23,10 +23,14 @@ namespace gf {
 /// as a return at no_return_m instead. depth_mm: CV_16UC1. Returns CV_32FC1.
 cv::Mat carvingDepth(const cv::Mat& depth_mm, int stride, float no_return_m = 0.f);
 
+/// carvingDepth() of a keyframe with the options' stride; pixels without depth count as free
+/// up to cam depth_max_m when o.carve_no_return.
+cv::Mat carvingDepth(const cv::Mat& depth_mm, const CameraModel& cam, const MapOptions& o);
+
 /// Counts one miss on each voxel seen through by this keyframe (camera pose T_w_c, pinhole
-/// projection: distortion is ignored, within the carving tolerance). Pixels without depth count
-/// as free up to cam depth_max_m when o.carve_no_return. Returns voxels touched.
-std::size_t carveFreeSpace(VoxelMap& map, const cv::Mat& depth_mm, const CameraModel& cam,
+/// projection: distortion is ignored, within the carving tolerance). carve_depth: the
+/// keyframe's carvingDepth(depth_mm, cam, o). Returns voxels touched.
+std::size_t carveFreeSpace(VoxelMap& map, const cv::Mat& carve_depth, const CameraModel& cam,
                            const Pose& T_w_c, const MapOptions& o);
 
 }  // namespace gf

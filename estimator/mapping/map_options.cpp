@@ -23,6 +23,9 @@ MapOptions loadMapOptions(const YAML::Node& node, const std::string& file, const
   m.get("carve_no_return", o.carve_no_return);
   m.getInRange("max_miss_ratio", o.max_miss_ratio, 0.0, 1000.0);
   m.getInRange("max_miss_run", o.max_miss_run, 1, 255);
+  m.getInRange("free_cell_m", o.free_cell_m, 0.0, 10.0);
+  m.getInRange("transient_span_s", o.transient_span_s, 0.0, 1e6);
+  m.getInRange("transient_misses", o.transient_misses, 1, 1000);
   m.getInRange("prune_every", o.prune_every, 0, 100000);
   m.getInRange("repose_m", o.repose_m, 0.0, 10.0);
   m.getInRange("repose_rad", o.repose_rad, 0.0, 10.0);

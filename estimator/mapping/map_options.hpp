@@ -30,6 +30,12 @@ struct MapOptions {
   double max_miss_ratio = 1.0;   // export only voxels with misses <= ratio * hits
   int max_miss_run = 3;          // ... and seen through by fewer keyframes in a row since
                                  // their last hit (people who walked away)
+  double free_cell_m = 0.12;     // free-space memory cell (free_space_grid.hpp), m; 0 = off:
+                                 // a voxel new in space seen empty before starts with those
+                                 // views as misses (docs/mapping.md)
+  double transient_span_s = 0.5;  // a voxel hit only within this span (s) and seen through
+  int transient_misses = 1;       // at least this often is transient (a passing person:
+                                  // body depth / walking speed ~0.2 s); 0 s = off
   int prune_every = 10;          // keyframes between deleting carved-away voxels (0 = never)
   // Window re-optimization: a keyframe whose pose moved more than this is re-fused.
   double repose_m = 0.002;       // m

@@ -58,18 +58,20 @@ Voxel* VoxelMap::lookup(const Eigen::Vector3f& p_w, bool create) {
   return &blk.voxels.back();
 }
 
-bool VoxelMap::add(const Eigen::Vector3f& p_w, const Eigen::Vector3f& rgb, float weight) {
+Voxel* VoxelMap::add(const Eigen::Vector3f& p_w, const Eigen::Vector3f& rgb, float weight, std::uint32_t stamp) {
   Voxel* v = lookup(p_w, true);
   if (!v) {
     ++dropped_;
-    return false;
+    return nullptr;
   }
+  v->first_hit = v->hits == 0 ? stamp : std::min(v->first_hit, stamp);
+  v->last_hit = v->hits == 0 ? stamp : std::max(v->last_hit, stamp);
   v->sum += weight * p_w;
   v->rgb += weight * rgb;
   v->weight += weight;
   if (v->hits < 0xffff) ++v->hits;
   v->miss_run = 0;
-  return true;
+  return v;
 }
 
 void VoxelMap::remove(const Eigen::Vector3f& p_w, const Eigen::Vector3f& rgb, float weight) {
@@ -102,12 +104,12 @@ const Voxel* VoxelMap::find(const Eigen::Vector3f& p_w) const {
   return const_cast<VoxelMap*>(this)->lookup(p_w, false);
 }
 
-std::vector<MapPoint> VoxelMap::points(int min_hits, double max_miss_ratio, int max_miss_run) const {
+std::vector<MapPoint> VoxelMap::points(int min_hits, const CarveRule& r) const {
   std::vector<MapPoint> out;
   out.reserve(n_voxels_);
   for (const auto& [key, blk] : blocks_)
     for (const Voxel& v : blk.voxels) {
-      if (v.hits < min_hits || carved(v, max_miss_ratio, max_miss_run) || v.weight <= 0) continue;
+      if (v.hits < min_hits || carved(v, r) || v.weight <= 0) continue;
       MapPoint p;
       p.p = v.mean();
       const Eigen::Vector3f c = v.rgb / v.weight;
@@ -117,13 +119,13 @@ std::vector<MapPoint> VoxelMap::points(int min_hits, double max_miss_ratio, int 
   return out;
 }
 
-std::size_t VoxelMap::prune(double max_miss_ratio, int max_miss_run, int slack) {
+std::size_t VoxelMap::prune(const CarveRule& r, int slack) {
   std::size_t n = 0;
   for (auto it = blocks_.begin(); it != blocks_.end();) {
     Block& blk = it->second;
     for (int i = static_cast<int>(blk.voxels.size()) - 1; i >= 0; --i) {
       const Voxel& v = blk.voxels[i];
-      if (v.misses <= max_miss_ratio * v.hits + slack && v.miss_run < max_miss_run + slack) continue;
+      if (!carved(v, r, slack)) continue;
       blk.index[v.local] = -1;
       if (i + 1 != static_cast<int>(blk.voxels.size())) {
         blk.voxels[i] = blk.voxels.back();

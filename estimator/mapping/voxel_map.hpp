@@ -32,6 +32,7 @@ struct Voxel {
   std::uint16_t misses = 0;  // keyframes whose depth showed free space behind it
   std::uint16_t local = 0;   // index inside its block (x + 8 y + 64 z)
   std::uint8_t miss_run = 0; // misses since the last hit (what moved away stays seen through)
+  std::uint32_t first_hit = 0, last_hit = 0;  // stamps (add()) of the earliest / latest hit
 
   Eigen::Vector3f mean() const { return sum / weight; }
 };
@@ -49,24 +50,33 @@ class VoxelMap {
 
   VoxelMap(double voxel_size_m, std::size_t max_voxels);
 
-  /// Fuses `weight` pixels with mean position p_w (m, world) and mean colour; counts one hit.
-  /// Returns false (nothing fused) when a new voxel would exceed max_voxels.
-  bool add(const Eigen::Vector3f& p_w, const Eigen::Vector3f& rgb, float weight);
+  /// Fuses `weight` pixels with mean position p_w (m, world) and mean colour; counts one hit
+  /// at `stamp` (the keyframe's time, DenseMap: 10 ms units since its first keyframe).
+  /// Returns the voxel, or nullptr (nothing fused) when a new voxel would exceed max_voxels.
+  Voxel* add(const Eigen::Vector3f& p_w, const Eigen::Vector3f& rgb, float weight, std::uint32_t stamp = 0);
   /// Undoes add() with the same arguments; deletes the voxel when nothing is left in it.
   /// A voxel deleted meanwhile (pruned) is ignored.
   void remove(const Eigen::Vector3f& p_w, const Eigen::Vector3f& rgb, float weight);
   /// The voxel holding p_w, or nullptr.
   const Voxel* find(const Eigen::Vector3f& p_w) const;
 
-  /// A voxel is carved away when misses > max_miss_ratio * hits or miss_run >= max_miss_run.
-  static bool carved(const Voxel& v, double max_miss_ratio, int max_miss_run) {
-    return v.misses > max_miss_ratio * v.hits || v.miss_run >= max_miss_run;
+  /// When a voxel counts as carved away (empty space, or something that moved).
+  struct CarveRule {
+    double max_miss_ratio = 1.0;       // misses > ratio * hits
+    int max_miss_run = 3;              // or this many misses in a row since the last hit
+    std::uint32_t transient_span = 0;  // or all hits within this stamp span (0 = off) ...
+    int transient_misses = 1;          // ... and at least this many misses
+  };
+  /// Carved under `r`, each miss threshold raised by `slack` (prune: delete only clear cases).
+  static bool carved(const Voxel& v, const CarveRule& r, int slack = 0) {
+    if (v.misses > r.max_miss_ratio * v.hits + slack || v.miss_run >= r.max_miss_run + slack) return true;
+    return r.transient_span > 0 && v.last_hit - v.first_hit < r.transient_span &&
+           v.misses >= r.transient_misses + slack;
   }
   /// Points of the voxels seen by >= min_hits keyframes and not carved away.
-  std::vector<MapPoint> points(int min_hits, double max_miss_ratio, int max_miss_run) const;
-  /// Deletes voxels with misses > max_miss_ratio * hits + slack or miss_run >= max_miss_run +
-  /// slack; returns how many.
-  std::size_t prune(double max_miss_ratio, int max_miss_run, int slack);
+  std::vector<MapPoint> points(int min_hits, const CarveRule& r) const;
+  /// Deletes the voxels carved(v, r, slack); returns how many.
+  std::size_t prune(const CarveRule& r, int slack);
 
   std::unordered_map<std::uint64_t, Block>& blocks() { return blocks_; }
   const std::unordered_map<std::uint64_t, Block>& blocks() const { return blocks_; }

@@ -8,7 +8,14 @@
 //                that has a map point within 5 cm;
 //   ghosts       share of map points > 10 cm from any static surface, above the floor and
 //                within 0.3 m of a walker's body (0.25 m radius) anywhere on its walking path.
+//   people ghosts (pose-independent, docs/mapping.md) when the walkers' pixels are known (live
+//                sim with people, or a dataset recorded with --segment): the same map rebuilt
+//                from the same keyframes and poses with those pixels masked out; a persistent
+//                ghost is a final map point > 10 cm from every point of that people-free map,
+//                above the floor and within 0.55 m of a walker's path.
 // The estimated map is compared after the trajectory alignment of the ATE (scenario align).
+// Without the true geometry (a replayed dataset whose ground-truth-poses map does not fit the
+// scenario's world) the estimated map is graded against the ground-truth-poses map instead.
 #pragma once
 
 #include <memory>
@@ -55,6 +62,16 @@ MapAccuracy evaluateMap(const std::vector<Eigen::Vector3d>& map, const std::vect
 /// Deduplicates reference samples on a grid of `cell_m` (keeps the first of each cell).
 std::vector<SurfacePoint> dedupReference(const std::vector<SurfacePoint>& ref, double cell_m);
 
+/// occupancy.pgm in out_dir from map points (floor = the most populated 2 cm height bin).
+void writeMapOccupancy(const std::vector<MapPoint>& pts, const std::string& out_dir);
+
+/// Map points as reference samples (no normals: point-to-point), e.g. a ground-truth-poses map.
+std::vector<SurfacePoint> pointsAsReference(const std::vector<Eigen::Vector3d>& pts);
+
+/// The frame with the masked pixels (mask != 0, dilated by dilate_px) made "unknown" for the
+/// map: depth 1 mm, below any depth range (no points, no carving, no free space behind).
+RgbdFrame maskedFrame(const RgbdFrame& f, const cv::Mat& mask, int dilate_px = 3);
+
 class MapSession {
  public:
   MapSession(const Scenario& s, MeasurementSource& source);
@@ -66,13 +83,26 @@ class MapSession {
   nlohmann::json finish(const Scenario& s, const RunRecord& rec, const std::string& out_dir);
 
  private:
-  void fuseTruth(TimeNs t, const RgbdFrame& f);
+  void fuseTruth(DenseMap& map, TimeNs t, const RgbdFrame& f);
+  bool peopleMask(TimeNs t, cv::Mat& mask);
+  /// Grades against the scenario's world into j; false (nothing graded but the ground-truth
+  /// map) when a replayed dataset does not fit that world.
+  bool gradeAgainstWorld(const Scenario& s, const RunRecord& rec, const std::vector<Eigen::Vector3d>& est_w,
+                         const std::vector<Eigen::Vector3d>& gt_w, nlohmann::json& j);
+  void gradeAgainstGtMap(const std::vector<Eigen::Vector3d>& est_w, const std::vector<Eigen::Vector3d>& gt_w,
+                         nlohmann::json& j) const;
 
   MeasurementSource& source_;
   Calibration calib_;
+  std::unique_ptr<TruthScene> truth_;   // null when the scenario's world cannot be loaded
+  std::string world_error_;
+  std::string segment_dir_;             // dataset segment/ folder (replay), empty otherwise
+  bool live_masks_ = false;             // the live sim renders walker masks
   KeyframeMapper mapper_;
+  std::unique_ptr<KeyframeMapper> clean_;  // walkers masked out (people ghosts); may be null
   DenseMap gt_map_;
-  std::size_t gt_keyframes_ = 0;
+  DenseMap gt_clean_;                   // ground-truth poses, walkers masked out
+  std::size_t masks_missing_ = 0;       // frames without a walker mask (clean_ set)
   std::size_t processed_ = 0;  // estimator frames seen (sync only after a new one)
   std::size_t peak_memory_ = 0;
 };

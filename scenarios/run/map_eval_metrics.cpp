@@ -2,7 +2,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 #include <unordered_map>
+
+#include <opencv2/imgproc.hpp>
 
 #include "scenarios/run/map_eval.hpp"
 #include "scenarios/run/metrics.hpp"
@@ -83,6 +86,26 @@ std::vector<SurfacePoint> dedupReference(const std::vector<SurfacePoint>& ref, d
     const Eigen::Vector3i c = (r.p / cell_m).array().floor().cast<int>();
     if (seen.emplace(cellKey(c.x(), c.y(), c.z()), true).second) out.push_back(r);
   }
+  return out;
+}
+
+std::vector<SurfacePoint> pointsAsReference(const std::vector<Eigen::Vector3d>& pts) {
+  std::vector<SurfacePoint> out(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) out[i].p = pts[i];
+  return out;
+}
+
+RgbdFrame maskedFrame(const RgbdFrame& f, const cv::Mat& mask, int dilate_px) {
+  if (mask.size() != f.depth.size()) throw std::invalid_argument("maskedFrame: mask size differs from the image");
+  cv::Mat m = mask != 0, grown;
+  if (dilate_px > 0)
+    cv::dilate(m, grown, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * dilate_px + 1, 2 * dilate_px + 1)));
+  else grown = m;
+  RgbdFrame out;
+  out.t_ns = f.t_ns;
+  out.rgb = f.rgb.clone();
+  out.depth = f.depth.clone();
+  out.depth.setTo(cv::Scalar(1), grown);  // 1 mm: "unknown", below every depth range
   return out;
 }
 

@@ -1,5 +1,8 @@
 #include "scenarios/run/map_eval_truth.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <mujoco/mujoco.h>
 
 #include "sim/faults/people.hpp"
@@ -7,6 +10,19 @@
 #include "sim/world/scene_loader.hpp"
 
 namespace gf {
+
+std::optional<Pose> truthAt(const std::vector<StampedPose>& truth, double t) {
+  const auto it = std::lower_bound(truth.begin(), truth.end(), t,
+                                   [](const StampedPose& p, double x) { return p.t < x; });
+  if (it == truth.end()) return std::nullopt;
+  if (it->t == t || it == truth.begin()) {
+    if (std::fabs(it->t - t) > 0.05) return std::nullopt;
+    return it->T;
+  }
+  const auto prev = std::prev(it);
+  if (it->t - prev->t > 0.05) return std::nullopt;
+  return interpolate(prev->T, it->T, (t - prev->t) / (it->t - prev->t));
+}
 
 struct TruthScene::Impl {
   sim::ModelPtr model;

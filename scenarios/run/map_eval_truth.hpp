@@ -5,10 +5,12 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "estimator/io/tum.hpp"
 #include "estimator/types/calibration.hpp"
 #include "estimator/types/pose.hpp"
 #include "sim/sim_config.hpp"
@@ -22,6 +24,9 @@ struct SurfacePoint {
   Eigen::Vector3d n = Eigen::Vector3d::Zero();
   bool has_normal = false;
 };
+
+/// Body truth at time t (s), interpolated; none when t lies outside or in a gap > 50 ms.
+std::optional<Pose> truthAt(const std::vector<StampedPose>& truth, double t);
 
 class TruthScene {
  public:

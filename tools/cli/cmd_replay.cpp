@@ -14,13 +14,18 @@ void setupReplay(CLI::App& app, int& rc) {
   cmd->add_option("--scenario", args->scenario, "Scenario YAML (estimator config and checks)")
       ->required()->check(CLI::ExistingFile);
   addScenarioOptions(cmd, *args);
-  cmd->callback([args, dataset, &rc] {
+  auto map = std::make_shared<bool>(false);
+  cmd->add_flag("--map", *map,
+                "Build the dense colour map from the dataset's RGB-D (map.ply; graded against the scenario's "
+                "world when the dataset's ground truth fits it, else against the ground-truth-poses map)");
+  cmd->callback([args, dataset, map, &rc] {
     const Scenario s = loadFromArgs(*args);
     auto source = makeDatasetSource(*dataset);
     RunOptions opts;
     opts.out_dir = args->out.empty() ? outDir(*args, s) + "-replay" : args->out;
     opts.progress = !args->quiet;
     opts.baselines = !args->no_baselines;
+    opts.map = *map;
     rc = printOutcome(runScenario(s, *source, opts), opts.out_dir);
   });
 }

@@ -125,7 +125,8 @@ TEST(DenseMap, PersonWhoStoodThenLeftIsRemovedByConsecutiveMisses) {
   o.max_miss_ratio = 10;  // the ratio alone would keep a voxel hit 5 times
   DenseMap map(o, smallCamera());
   const Pose T = lookingX({0, 0, 1});
-  for (int k = 0; k < 5; ++k) map.fuseKeyframe(k, render(person, smallCamera(), T, 20 + k), T);
+  // Stood for 2 s (not a passing transient), then gone.
+  for (int k = 0; k < 5; ++k) map.fuseKeyframe(k, render(person, smallCamera(), T, 20 + k, k * 500'000'000), T);
   auto onBox = [&]() {
     int n = 0;
     for (const auto& p : map.points())
@@ -133,10 +134,10 @@ TEST(DenseMap, PersonWhoStoodThenLeftIsRemovedByConsecutiveMisses) {
     return n;
   };
   EXPECT_GT(onBox(), 50);
-  map.fuseKeyframe(10, render(empty, smallCamera(), T, 30), T);
-  map.fuseKeyframe(11, render(empty, smallCamera(), T, 31), T);
+  map.fuseKeyframe(10, render(empty, smallCamera(), T, 30, 3'000'000'000), T);
+  map.fuseKeyframe(11, render(empty, smallCamera(), T, 31, 3'500'000'000), T);
   EXPECT_GT(onBox(), 50);  // two misses in a row: still there
-  map.fuseKeyframe(12, render(empty, smallCamera(), T, 32), T);
+  map.fuseKeyframe(12, render(empty, smallCamera(), T, 32, 4'000'000'000), T);
   EXPECT_EQ(onBox(), 0);   // max_miss_run = 3
 }
 

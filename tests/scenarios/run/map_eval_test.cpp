@@ -44,6 +44,28 @@ TEST(MapEval, AccuracyCompletenessAndGhosts) {
   EXPECT_GT(a.mean_m, 0.01);  // the outliers count at the search radius
 }
 
+TEST(MapEval, MaskedPixelsBecomeUnknownDepthAndPeopleGhostsAreOffTheCleanMap) {
+  RgbdFrame f;
+  f.rgb = cv::Mat(20, 30, CV_8UC3, cv::Scalar(1, 2, 3));
+  f.depth = cv::Mat(20, 30, CV_16UC1, cv::Scalar(2000));
+  cv::Mat mask(20, 30, CV_8UC1, cv::Scalar(0));
+  mask.at<std::uint8_t>(10, 10) = 255;
+  const RgbdFrame m = maskedFrame(f, mask, 2);
+  EXPECT_EQ(m.depth.at<std::uint16_t>(10, 10), 1);
+  EXPECT_EQ(m.depth.at<std::uint16_t>(12, 8), 1);     // dilated 2 px
+  EXPECT_EQ(m.depth.at<std::uint16_t>(13, 10), 2000);
+  EXPECT_EQ(f.depth.at<std::uint16_t>(10, 10), 2000);  // the input is untouched
+  EXPECT_THROW(maskedFrame(f, cv::Mat(5, 5, CV_8UC1, cv::Scalar(0))), std::invalid_argument);
+  // The people-free map as reference: a point 1 m above it next to a walker is a ghost.
+  std::vector<Eigen::Vector3d> clean, map;
+  for (double x = 0; x < 1; x += 0.03) clean.emplace_back(x, 0, 0);
+  map = clean;
+  map.emplace_back(0.5, 0.0, 1.0);
+  const MapAccuracy a = evaluateMap(map, pointsAsReference(clean), {Eigen::Vector2d(0.5, 0.2)});
+  EXPECT_EQ(a.ghosts, 1u);
+  EXPECT_NEAR(a.median_m, 0.0, 1e-9);
+}
+
 TEST(MapEval, DedupReferenceKeepsOnePerCell) {
   std::vector<SurfacePoint> ref(400);
   for (int k = 0; k < 400; ++k) ref[k].p = Eigen::Vector3d(0.0025 + 0.005 * (k % 20), 0.0025 + 0.005 * (k / 20), 0.001);
