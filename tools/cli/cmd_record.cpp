@@ -1,6 +1,7 @@
 // groundfusion record: render once, write a dataset folder.
 #include <iostream>
 
+#include "scenarios/run/map_eval_record.hpp"
 #include "scenarios/run/runner.hpp"
 #include "tools/cli/commands.hpp"
 #include "tools/cli/run_common.hpp"
@@ -19,11 +20,22 @@ void setupRecord(CLI::App& app, int& rc) {
   cmd->add_flag("--quiet", args->quiet, "No progress bar");
   auto segment = std::make_shared<bool>(false);
   cmd->add_flag("--segment", *segment, "Also write moving-object masks (segment/<t_ns>.png)");
-  cmd->callback([args, segment, &rc] {
+  auto map = std::make_shared<bool>(false);
+  cmd->add_flag("--map", *map,
+                "Also fuse the dataset's RGB-D at ground-truth poses: map_gt_poses.ply, occupancy.pgm, "
+                "map.json (accuracy vs the true geometry)");
+  cmd->callback([args, segment, map, &rc] {
     const Scenario s = loadFromArgs(*args);
     auto source = makeSimSource(s.sim);
     recordDataset(s, *source, args->out, !args->quiet, *segment);
     std::cout << "dataset written to " << args->out << "\n";
+    if (*map) {
+      const auto j = buildDatasetMap(s, args->out);
+      const auto& g = j["ground_truth_poses"];
+      std::cout << "map (ground-truth poses): " << g["points"] << " points, accuracy mean "
+                << g["accuracy_mean_m"] << " m, completeness " << g["completeness"] << ", ghosts "
+                << g["ghost_share"] << " -> " << args->out << "/map_gt_poses.ply\n";
+    }
     rc = 0;
   });
 }
