@@ -10,7 +10,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 secs="${1:-60}"
 [ $# -gt 0 ] && shift
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(scenario_yaml estimator_yaml calibration_yaml tum dataset rinex_obs rinex_nav)
+[ ${#targets[@]} -eq 0 ] && targets=(scenario_yaml estimator_yaml calibration_yaml tum dataset rinex_obs rinex_nav rosbag)
 bdir="$here/build-fuzz"
 nice_n="${GF_FUZZ_NICE:-10}"
 unset DISPLAY
@@ -32,11 +32,13 @@ for t in "${targets[@]}"; do
   work="$bdir/corpus/$t"; art="$bdir/artifacts/$t"; log="$bdir/logs/$t.log"
   mkdir -p "$work" "$art" "$(dirname "$log")"
   cp -n "$here/fuzz/corpus/$t/"* "$work/" 2>/dev/null || true
+  maxlen=16384
+  [ "$t" = rosbag ] && maxlen=65536  # a bag's records and index: the seed bags are ~10-40 KB
   set +e
   # -timeout: a single input taking > 10 s is a hang; -rss_limit_mb/-malloc_limit_mb: unbounded
   # allocation. New interesting inputs go to build-fuzz/corpus (not the committed seeds).
   nice -n "$nice_n" "$bdir/bin/${t}_fuzz" "$work" -max_total_time="$secs" -timeout=10 \
-       -rss_limit_mb=2048 -malloc_limit_mb=512 -max_len=16384 -print_final_stats=1 \
+       -rss_limit_mb=2048 -malloc_limit_mb=512 -max_len="$maxlen" -print_final_stats=1 \
        -artifact_prefix="$art/" >"$log" 2>&1
   rc=$?
   set -e

@@ -32,6 +32,11 @@ foreach(m ${gf_gnss_msgs})
 endforeach()
 add_custom_target(gf_ros_msgs DEPENDS ${gf_msg_headers})
 
+# For the libFuzzer build (fuzz/CMakeLists.txt compiles the bag reader sources instrumented).
+set(GF_ROS_LINK ${gf_ros_link} CACHE INTERNAL "ROS 1 libraries of gf_ros")
+set(GF_ROS_INCS ${GF_ROSBAG_INCLUDE} ${gf_ros_incs} CACHE INTERNAL "ROS 1 include folders of gf_ros")
+set(GF_ROS_GEN_INC ${CMAKE_CURRENT_BINARY_DIR}/gen CACHE INTERNAL "generated gnss_comm headers")
+
 file(GLOB gf_ros_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(gf_ros STATIC ${gf_ros_srcs})
 add_dependencies(gf_ros gf_ros_msgs)

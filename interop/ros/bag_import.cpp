@@ -7,6 +7,7 @@
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/Imu.h>
 
+#include "interop/ros/bag_check.hpp"
 #include "interop/ros/bag_detail.hpp"
 #include "interop/ros/bag_frames.hpp"
 #include "interop/ros/bag_gnss_import.hpp"
@@ -36,6 +37,7 @@ struct BagReader::Impl {
 };
 
 void BagReader::Impl::open(const std::string& path) {
+  checkBagStructure(path);  // rosbag trusts record lengths (huge allocations, reads past the end)
   try {
     bag.open(path, rosbag::bagmode::Read);
   } catch (const std::exception& e) {
