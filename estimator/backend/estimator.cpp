@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "estimator/backend/keyframe_policy.hpp"
+#include "estimator/backend/marginalizer.hpp"
 #include "estimator/gnss/rinex_nav.hpp"
 #include "estimator/gnss_fusion/gnss_fusion.hpp"
 
@@ -249,6 +250,7 @@ void Estimator::afterFeatures(std::unique_ptr<Frame> f, const FrameFeatures& ff,
                               double frontend_ms, TimeNs) {
   predict(*f);
   if (init_start_ns_ < 0) init_start_ns_ = f->t_ns;
+  noteImage(ff);
   f->n_features = static_cast<int>(ff.features.size());
   const int continued = fm_.addFrame(f->id, ff);
   window_.push(std::move(f));
@@ -290,7 +292,10 @@ void Estimator::afterFeatures(std::unique_ptr<Frame> f, const FrameFeatures& ff,
     const Pose prev = window_[n - 2].T_w_i();
     fm_.initDepths(window_.cameraPoses(calib_.T_i_c));
     rejectDynamic(ff);
+    const Pose gauge = window_.front().T_w_i();  // the solve must not move the gauge
     solve_ms = optimize();
+    const bool hold = opt_.gauge_hold == "always" || (opt_.gauge_hold == "no_landmarks" && last_landmarks_.empty());
+    if (hold && (!gnss_ || !gnss_->initialized())) holdGauge(window_, gauge);
     removeOutliers();
     std::string why = detectFailure(prev);
     if (why.empty()) why = detectInconsistency();

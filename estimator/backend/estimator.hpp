@@ -118,6 +118,7 @@ class Estimator {
   void alignWorld();
   // estimator_monitors.cpp
   bool tryWheelDynamic();
+  void noteImage(const FrameFeatures& ff);  // image quality per frame (mean intensity)
   void monitorNewest();  // motion classifier, ZUPT flags, wheel anomaly of the newest interval
   void dropWheel(Frame& f);
   void rejectDynamic(const FrameFeatures& ff);  // consistency check, depth validation, "features" event
@@ -172,6 +173,7 @@ class Estimator {
   std::vector<FrameTiming> timings_;
   double build_ms_ = 0, marg_ms_ = 0;  // of the frame being processed
   std::unique_ptr<GnssFusion> gnss_;   // tightly-coupled GNSS (null when off)
+  std::map<TimeNs, double> intensity_; // mean gray level per image (last window), 0-255
   FallbackState fb_;                   // sensor outages and inconsistency checks
 };
 

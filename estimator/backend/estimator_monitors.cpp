@@ -102,6 +102,17 @@ bool anomalyStep(Window& w, const EstimatorOptions& opt, const Eigen::Vector3d& 
   return true;
 }
 
+// Median |gyro| (rad/s) of the window's IMU samples at or after t_from; -1 when none.
+double medianGyro(const Window& w, TimeNs t_from) {
+  std::vector<double> g;
+  for (std::size_t k = 1; k < w.size(); ++k)
+    for (const ImuSample& s : w[k].imu_raw)
+      if (s.t_ns >= t_from) g.push_back(s.gyro.norm());
+  if (g.empty()) return -1;
+  std::nth_element(g.begin(), g.begin() + static_cast<std::ptrdiff_t>(g.size() / 2), g.end());
+  return g[g.size() / 2];
+}
+
 }  // namespace
 
 void Estimator::monitorNewest() {
@@ -189,6 +200,12 @@ void Estimator::rejectDynamic(const FrameFeatures& ff) {
         {"depth_out_of_range", dv.out_of_range}});
 }
 
+void Estimator::noteImage(const FrameFeatures& ff) {
+  intensity_[ff.t_ns] = ff.mean_intensity;
+  const std::size_t keep = static_cast<std::size_t>(opt_.window_size) + 2;
+  while (intensity_.size() > keep) intensity_.erase(intensity_.begin());
+}
+
 bool Estimator::tryWheelDynamic() {
   if (!opt_.use_wheel_dynamic_init || !opt_.use_wheel) return false;
   const std::size_t n = window_.size();
@@ -201,16 +218,24 @@ bool Estimator::tryWheelDynamic() {
   // Motion state: aggressive when the median angular rate over the window exceeds gamma (in
   // rad/s, not in GLRT units: blur and KLT failure depend on the physical rate, while the GLRT
   // scales with the IMU's noise and calls any turn "aggressive" on a precise IMU).
-  std::vector<double> g;
-  for (std::size_t k = 1; k < n; ++k)
-    for (const ImuSample& s : window_[k].imu_raw) g.push_back(s.gyro.norm());
-  if (g.empty()) return false;
-  std::nth_element(g.begin(), g.begin() + static_cast<std::ptrdiff_t>(g.size() / 2), g.end());
-  const double gyr = g[g.size() / 2];
+  // The window median lags a spin-up: the trailing init_aggressive_span_s judges it too.
+  const TimeNs t_recent = window_.back().t_ns - static_cast<TimeNs>(opt_.init_aggressive_span_s * 1e9);
+  const double gyr = medianGyro(window_, 0);
+  const double gyr_recent = medianGyro(window_, t_recent);
+  if (gyr < 0) return false;
+  // Darkness: mean gray level over the window's images (unknown without images: not dark).
+  double lum = 0;
+  int n_lum = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    auto it = intensity_.find(window_[k].t_ns);
+    if (it != intensity_.end() && it->second >= 0) lum += it->second, ++n_lum;
+  }
+  lum = n_lum > 0 ? lum / n_lum : -1;
   const double waited = toSec(window_.back().t_ns - init_start_ns_);
   const bool few = feats < opt_.init_wheel_max_features;
-  const bool aggressive = gyr > opt_.init_aggressive_gyr_radps;
-  if (!few && !aggressive && waited < opt_.init_wheel_timeout_s) return false;
+  const bool aggressive = std::max(gyr, gyr_recent) > opt_.init_aggressive_gyr_radps;
+  const bool dark = n_lum > 0 && lum < opt_.init_dark_intensity;
+  if (!few && !aggressive && !dark && waited < opt_.init_wheel_timeout_s) return false;
   std::vector<WheelInitInterval> iv;
   for (std::size_t k = 1; k < n; ++k) iv.push_back({window_[k].imu_raw, window_[k].wheel_raw});
   WheelDynamicInitOptions wo;
@@ -231,8 +256,9 @@ bool Estimator::tryWheelDynamic() {
   initialized_ = true;
   emit(window_.back().t_ns, "initialized",
        {{"mode", "wheel_dynamic"}, {"time_s", toSec(window_.back().t_ns - init_start_ns_)},
-        {"reason", aggressive ? "aggressive_motion" : few ? "few_features" : "visual_timeout"},
-        {"mean_usable_features", feats}, {"gyr_median_radps", gyr},
+        {"reason", aggressive ? "aggressive_motion" : few ? "few_features" : dark ? "dark_images" : "visual_timeout"},
+        {"mean_usable_features", feats}, {"gyr_median_radps", gyr}, {"gyr_recent_radps", gyr_recent},
+        {"mean_intensity", lum},
         {"distance_m", r.distance_m}, {"tilt_deg", r.tilt_deg}, {"gravity_norm", r.gravity_norm},
         {"bg", {r.bg.x(), r.bg.y(), r.bg.z()}}});
   return true;

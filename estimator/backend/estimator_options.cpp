@@ -9,7 +9,7 @@ namespace {
 
 // One list of members drives both the loader and the JSON dump (they cannot drift apart).
 #define GF_ESTIMATOR_OPTION_MEMBERS(X)                                                      \
-  X(window_size) X(keyframe_parallax_px) X(min_tracked_for_keyframe) X(trust_region)         \
+  X(window_size) X(keyframe_parallax_px) X(min_tracked_for_keyframe) X(keyframe_max_interval_s) X(gauge_hold) X(trust_region)         \
   X(linear_solver) X(max_iterations) X(max_solver_time_s) X(num_threads) X(visual_sigma_px)  \
   X(huber) X(outlier_reproj_px) X(min_depth_m) X(max_depth_m) X(depth_noise_k) X(depth_noise_c)               \
   X(max_landmarks) X(min_obs_for_landmark) X(use_wheel) X(use_depth) X(imu_gyro_for_wheel)   \
@@ -26,7 +26,7 @@ namespace {
   X(use_consistency_check) X(dynamic_reproj_px) X(dynamic_err3d_m) X(use_depth_validation)   \
   X(depth_agree_sigmas) X(depth_min_parallax_deg)                                            \
   X(use_wheel_dynamic_init) X(init_wheel_min_frames) X(init_wheel_max_features)              \
-  X(init_wheel_timeout_s) X(init_wheel_min_dist_m) X(init_aggressive_gyr_radps)
+  X(init_wheel_timeout_s) X(init_wheel_min_dist_m) X(init_aggressive_gyr_radps) X(init_aggressive_span_s) X(init_dark_intensity)
 
 nlohmann::json trackerJson(const TrackerOptions& t) {
   nlohmann::json j;
@@ -45,6 +45,9 @@ void validate(const EstimatorOptions& o) {
     if (!ok) throw std::invalid_argument(std::string("estimator options: ") + what);
   };
   need(o.window_size >= 3 && o.window_size <= 50, "window_size must be in [3, 50]");
+  need(o.keyframe_max_interval_s >= 0, "keyframe_max_interval_s must be >= 0");
+  need(o.gauge_hold == "off" || o.gauge_hold == "no_landmarks" || o.gauge_hold == "always",
+       "gauge_hold must be off, no_landmarks or always");
   need(o.max_iterations >= 1, "max_iterations must be >= 1");
   need(o.max_solver_time_s > 0, "max_solver_time_s must be > 0");
   need(o.num_threads >= 1, "num_threads must be >= 1");

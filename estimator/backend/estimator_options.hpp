@@ -19,6 +19,18 @@ struct EstimatorOptions {
   int window_size = 10;                // frames kept between solves (the new one makes +1)
   double keyframe_parallax_px = 10.0;  // mean parallax for a keyframe, px at focal 600
   int min_tracked_for_keyframe = 20;   // fewer tracked features -> keyframe
+  // Longest interval between window frames while moving, s: a longer one makes the
+  // second-newest a keyframe. Without it a covered / featureless camera (parallax 0) never
+  // decides a keyframe and the window merges many seconds of IMU + wheel into one interval
+  // (occlusion4: a 5.7 s interval, an 18 deg yaw jump when vision rejoined). 0.5 s = the
+  // wheel-anomaly horizon, the same spacing the parked rule keeps; 0 = off.
+  double keyframe_max_interval_s = 0.5;
+  // Gauge hold after each solve (backend/marginalizer.hpp holdGauge; never with GNSS
+  // initialized): "off" | "no_landmarks" (solves without visual landmarks) | "always".
+  // Measured (quick): no_landmarks: occlusion4 ATE 0.182 -> 0.096 m (office3 0.028 kept);
+  // always: occlusion4 0.018 m, static1 0.011 -> 0.0037 m, but office3 0.028 -> 0.046 m (the
+  // linearized prior is not moved with the window: it fights the hold when vision is strong).
+  std::string gauge_hold = "no_landmarks";
   // --- solver (Ceres) ---
   std::string trust_region = "dogleg";      // "dogleg" | "levenberg_marquardt"
   std::string linear_solver = "DENSE_SCHUR";// "DENSE_SCHUR" | "SPARSE_SCHUR" | "DENSE_QR" ...
@@ -63,9 +75,10 @@ struct EstimatorOptions {
   double fail_max_bg = 1.0;            // |bg| above -> reset, rad/s
   double fail_max_jump_m = 5.0;        // translation between two frames above -> reset, m
   int fail_min_features = 8;           // fewer landmarks AND no wheel -> reset
-  double fail_max_speed_mps = 3.0;     // |v| above -> reset (a ground robot; routes <= 1.2), m/s
+  double fail_max_speed_mps = 20.0;    // |v| above -> reset, m/s: a sanity bound only (a 600 N
+                                       // push throws the robot at 13 m/s and is tracked)
   double fail_wheel_excess_mps = 1.0;  // |v| above the interval's wheel speed by more than
-  double fail_wheel_excess_s = 1.0;    // this (m/s) for longer than this (s) -> reset
+  double fail_wheel_excess_s = 4.0;    // this (m/s) for longer than this (s) -> reset
   // --- sensor outages (backend/estimator_fallback.cpp) ---
   bool dead_reckoning = true;          // wheel (+ gyro) poses while the camera / IMU is out
   double camera_lost_periods = 1.5;    // no image for this many frame periods -> camera_lost
@@ -107,6 +120,12 @@ struct EstimatorOptions {
   double init_wheel_min_dist_m = 0.05; // wheel distance over the window needed, m
   double init_aggressive_gyr_radps = 1.0;  // median |gyro| over the window above -> aggressive
                                            // motion -> wheel-dynamic init (blur), rad/s
+  double init_aggressive_span_s = 0.2;     // ... or over the trailing span (s): the rate the
+                                           // camera sees now (motionblur3's spin-up passes
+                                           // 1 rad/s at 0.33 s, the window median at 0.6 s)
+  // Dark images -> wheel-dynamic init: mean gray level (0-255) over the window below this.
+  // Measured: lit office 104-111, hall 85-89, lights at 3 % (darkroom2) 13.8, covered lens 2.9.
+  double init_dark_intensity = 30.0;
   // --- front-end ---
   TrackerOptions tracker;
   // --- GNSS fusion (estimator/gnss_fusion), YAML map `gnss` ---

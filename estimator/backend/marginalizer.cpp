@@ -122,4 +122,18 @@ std::shared_ptr<MarginalizationInfo> marginalizeSecondNewest(
   return info;
 }
 
+void holdGauge(Window& w, const Pose& T_w_i0_before) {
+  if (w.size() == 0) return;
+  const Pose after = w[0].T_w_i();
+  const Eigen::Quaterniond C(Eigen::AngleAxisd(yawOf(T_w_i0_before.q) - yawOf(after.q), Eigen::Vector3d::UnitZ()));
+  Eigen::Vector3d target = T_w_i0_before.p;
+  target.z() = after.p.z();  // z is left to the solve (holding it: office3 0.028 -> 0.052 m)
+  for (std::size_t k = 0; k < w.size(); ++k) {
+    Frame& f = w[k];
+    const Pose T = f.T_w_i();
+    f.setPose(Pose((C * T.q).normalized(), C * (T.p - after.p) + target));
+    f.v() = C * f.v();
+  }
+}
+
 }  // namespace gf

@@ -22,4 +22,13 @@ std::shared_ptr<MarginalizationInfo> marginalizeOldest(
 std::shared_ptr<MarginalizationInfo> marginalizeSecondNewest(
     const FactorContext& c, Window& w, const std::shared_ptr<MarginalizationInfo>& prior);
 
+/// Gauge hold (VINS-Mono double2vector): IMU, wheel, planar and visual factors and the
+/// marginalization prior leave the world position and yaw of the window free, and the
+/// linearized prior lets the solver drift along that null space (occlusion4: ~1 deg per frame
+/// with IMU + wheel only, 19 deg in 1.5 s). Moves the whole window rigidly (rotation about
+/// world z, horizontal translation; velocities rotated) so that frame 0 gets back the x, y and
+/// yaw it had before the solve (`T_w_i0_before`). Landmarks are anchored in frames: unchanged.
+/// z is not held: holding it too made office3 quick sink/rise (ATE 0.028 -> 0.052 m, all in z).
+void holdGauge(Window& w, const Pose& T_w_i0_before);
+
 }  // namespace gf

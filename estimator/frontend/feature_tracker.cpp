@@ -103,6 +103,8 @@ FrameFeatures FeatureTracker::track(const RgbdFrame& f, const Eigen::Matrix3d* R
   checkFrame(f);
   FrameFeatures res;
   res.t_ns = f.t_ns;
+  const cv::Scalar m = cv::mean(f.rgb);  // BGR (or gray) channel means
+  res.mean_intensity = f.rgb.channels() == 1 ? m[0] : 0.114 * m[0] + 0.587 * m[1] + 0.299 * m[2];
   const Clock::time_point t0 = Clock::now();
   const cv::Mat gray = toGray(f.rgb);
   std::vector<cv::Mat> pyr;

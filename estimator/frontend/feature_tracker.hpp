@@ -49,6 +49,8 @@ struct FrameFeatures {
   bool used_prediction = false;  // the rotation prediction seeded KLT (not the fallback)
   double ms_detect = 0;          // wall time of mask + Shi-Tomasi, ms
   double ms_track = 0;           // wall time of gray/pyramid + KLT + flow-back + RANSAC, ms
+  double mean_intensity = -1;    // mean gray level of the image as delivered (before CLAHE),
+                                 // 0-255; -1 = unknown (tracks fed without an image)
 };
 
 class FeatureTracker {
