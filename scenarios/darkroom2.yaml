@@ -8,7 +8,7 @@ duration: 60
 seed: 5
 gating: false
 gating_reason: >
-  quick run (seed 5, commit 1b84079): initialized visual (expected wheel_dynamic): at gain 0.03 there are genuinely enough depth-valid features; ATE 0.057 m (bound 0.22 met) but wheel odometry 0.033 m is better.
+  quick run (seed 5, commit eb7271a): wheel_dynamic init at 0.4 s now (reason dark_images: mean gray level 13.8 < 30), ATE 0.068 m (bound 0.22 met) but wheel odometry 0.033 m is better (was visual init, 0.057 m).
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   waypoints:

@@ -6,9 +6,9 @@ description: >
 world: office
 duration: 20
 seed: 10
-gating: false
+gating: true
 gating_reason: >
-  quick run (seed 10, commit 1b84079): initialized visual at 0.467 s (expected wheel_dynamic: the fast-rotation trigger, median |gyro| > 1.0 rad/s, does not fire while the robot spins up); ATE 0.021 m meets 0.26 m and beats the ESKF (0.43 m).
+  quick run (seed 10, commit eb7271a): wheel_dynamic init at 0.467 s (aggressive: trailing 0.2 s median |gyro| > 1 rad/s during the spin-up), ATE 0.015 m meets 0.26 m and beats the ESKF (0.435 m). Full run (20 s): wheel_dynamic at 0.467 s, ATE 0.014 m, ESKF 1.765 m: passes, gating.
 robot: {x: -2, y: 0, yaw_deg: 0}
 route:
   commands:

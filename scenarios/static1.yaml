@@ -9,7 +9,7 @@ duration: 30
 seed: 11
 gating: false
 gating_reason: >
-  quick run (seed 11, commit 1b84079): initializes stationary at 0.6 s now and stationary recall 0.94, but ATE 0.011 m > 0.01 m: the estimate jumps ~1.5 cm when the window first fills with parked keyframes (~3.7 s) and the oldest is marginalized with its ZUPT factors. Wheel odometry 1.08 m.
+  quick run (seed 11, commit eb7271a): stationary init at 0.6 s (<= 1.0 s), stationary recall 0.939, ATE 0.011 m > 0.01 m. The jump while parked is gauge drift of the window after the first parked keyframe is marginalized: gauge_hold=always gives 0.0037 m (passes) but costs office3 0.028 -> 0.046 m (the prior's linearization point is not moved with the hold).
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   commands:                    # lifted at t = 0; the wheels start spinning at 1.5 s
