@@ -84,6 +84,12 @@ TEST(MapOptions, StrictLoading) {
   EXPECT_THROW(loadMapOptions(YAML::Load("{voxel_size_m: -1}"), "t.yaml"), InputError);
   EXPECT_THROW(loadMapOptions(YAML::Load("{depth_min_m: 2, depth_max_m: 1}"), "t.yaml"), InputError);
   EXPECT_FALSE(loadMapOptions(YAML::Node(), "t.yaml").enabled);
+  const MapOptions g = loadMapOptions(YAML::Load("{free_cell_m: 0.2, transient_span_s: 0.3, transient_misses: 2}"), "t.yaml");
+  EXPECT_DOUBLE_EQ(g.free_cell_m, 0.2);
+  EXPECT_DOUBLE_EQ(g.transient_span_s, 0.3);
+  EXPECT_EQ(g.transient_misses, 2);
+  EXPECT_THROW(loadMapOptions(YAML::Load("{free_cell_m: -0.1}"), "t.yaml"), InputError);
+  EXPECT_THROW(loadMapOptions(YAML::Load("{transient_misses: 0}"), "t.yaml"), InputError);
 }
 
 }  // namespace
