@@ -4,7 +4,8 @@ name: campus_opensky
 description: >
   Outdoor campus, 156 m rectangle loop at 1.2 m/s under open sky (buildings >= 25 m away).
   GNSS at 1 Hz (GPS + Galileo + BeiDou, real broadcast orbits shifted to the scenario epoch).
-  Until GNSS fusion exists the check is the ATE of the local RGB-D + IMU + wheel estimate.
+  Checks: ATE of the local RGB-D + IMU + wheel estimate, and the ENU RMSE (no alignment) of the
+  tightly-coupled GNSS fusion (issue #8: <= 1.0 m and below SPP on >= 120 s, >= 150 m).
 world: campus
 duration: 140
 seed: 11
@@ -24,11 +25,20 @@ sensors:
   gnss: {enabled: true, rate_hz: 1, start_time: "2018-07-29 12:00:00", elevation_mask_deg: 10}
 estimator:
   config: config/estimator.yaml
-  baselines: [wheel_odometry]
+  baselines: [wheel_odometry, spp, spp_loose]
+  # GNSS fusion (#8) on: anchor filter (estimator/gnss_fusion/anchor_filter.hpp), weights from
+  # the receiver's reported std plus 0.3 m / sin(el) of model error, Huber 1.5.
+  set: {gnss.enable: true, gnss.pr_sigma_m: 0.3, gnss.huber_pr: 1.5}
 checks:
-  accuracy: {ate_pct_max: 1.0, align: se3}
+  # Measured full (seed 11, 2026-12-14): ENU RMSE 0.742 m (H 0.283, V 0.686) vs SPP 4.35 m and
+  # spp_loose 1.73 m; local ATE 0.447 m (GNSS does not move the local poses).
+  accuracy: {ate_pct_max: 1.0, align: se3, enu_rmse_max: 1.0}
 # --quick (CI): 160x120 camera, first 30 s (34 m of the first side).
 quick:
   duration: 30
   sensors:
     camera: {width: 160, height: 120}
+  # 30 s leave 23 GNSS epochs after the init (7 s): the filter's own vertical 1-sigma is still
+  # ~1.5 m there (full run: 0.4 m); measured quick ENU RMSE 0.99 m (SPP 4.40 m, spp_loose 2.58 m).
+  checks:
+    accuracy: {enu_rmse_max: 1.5}

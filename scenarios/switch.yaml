@@ -5,8 +5,8 @@ name: switch
 description: >
   Campus: (40,0) east along y = 0 through the hall door (x = 70) to (82,0), a loop inside the
   hall ((82,5), (74,5)), out through the door and back west to (40,0): ~93 m at 0.6-1.0 m/s.
-  GNSS at 1 Hz: full sky outside, no satellite inside the hall. Until GNSS fusion is on by
-  default the check is the ATE of the local RGB-D + IMU + wheel estimate (paper: 1.32 m).
+  GNSS at 1 Hz: full sky outside, no satellite inside the hall; GNSS fusion (#8) on. The check
+  is the ATE of the local RGB-D + IMU + wheel estimate (paper: 1.32 m).
 world: campus
 duration: 115
 seed: 13
@@ -15,7 +15,10 @@ gating_reason: >
   quick run (seed 13, 160x120, 45 s): ATE 1.49 m > 1.32 m, worse than wheel odometry (0.064 m)
   and the loosely coupled SPP fusion (1.16 m). With ~10 tracked features outdoors the local
   estimate's yaw drifts (5 deg over the first 24 m) and turns ~35 deg off near the hall door;
-  GNSS fusion (#8) is off by default, so nothing global corrects it.
+  The GNSS fusion corrects the ENU trajectory, not the local one. Full run (seed 13): local ATE
+  0.384 m, ENU RMSE 0.512 m (spp_loose 2.09 m ENU, 1.09 m aligned); gnss_degraded 3.9 s after
+  crossing the door line (satellites stay in view through the open door until 2.4 s after it),
+  gnss_recovered 2.8 s after leaving.
 robot: {x: 40, y: 0, yaw_deg: 0}
 route:
   lookahead_m: 1.0
@@ -35,6 +38,9 @@ sensors:
 estimator:
   config: config/estimator.yaml
   baselines: [wheel_odometry, spp_loose]
+  # GNSS fusion (#8) on: anchor filter (estimator/gnss_fusion/anchor_filter.hpp), weights from
+  # the receiver's reported std plus 0.3 m / sin(el) of model error, Huber 1.5.
+  set: {gnss.enable: true, gnss.pr_sigma_m: 0.3, gnss.huber_pr: 1.5}
 checks:
   accuracy: {ate_rmse_max: 1.32, align: se3}
 # --quick (CI): 160x120 camera, first 45 s (through the door and into the hall).

@@ -5,7 +5,8 @@ name: tree
 description: >
   Campus tree avenue: (-3,0) -> (-3,-20) -> east under 18 tree crowns to (48,-20) -> north to
   (48,0) -> back west to (0,0), 139 m at 1.0 m/s. Most satellites are NLOS under the crowns.
-  Until GNSS fusion exists the check is the ATE of the local RGB-D + IMU + wheel estimate.
+  Checks: ATE of the local estimate and the ENU RMSE (no alignment) of the GNSS fusion (#8),
+  whose screening must reject the NLOS satellites (>= 80 % of NLOS satellite-epochs).
 world: campus
 duration: 150
 seed: 12
@@ -24,11 +25,20 @@ sensors:
   gnss: {enabled: true, rate_hz: 1, start_time: "2018-07-29 12:00:00", elevation_mask_deg: 10}
 estimator:
   config: config/estimator.yaml
-  baselines: [wheel_odometry]
+  baselines: [wheel_odometry, spp, spp_loose]
+  # GNSS fusion (#8) on: anchor filter (estimator/gnss_fusion/anchor_filter.hpp), weights from
+  # the receiver's reported std plus 0.3 m / sin(el) of model error, Huber 1.5.
+  set: {gnss.enable: true, gnss.pr_sigma_m: 0.3, gnss.huber_pr: 1.5}
 checks:
-  accuracy: {ate_pct_max: 1.0, align: se3}
+  # Measured full (seed 12): ENU RMSE 0.476 m (H 0.338, V 0.335) vs SPP 18.3 m, spp_loose 6.20 m;
+  # local ATE 0.430 m. Quick: NLOS satellite-epochs (filter running) 130 of 130 rejected.
+  accuracy: {ate_pct_max: 1.0, align: se3, enu_rmse_max: 1.0}
 # --quick (CI): 160x120 camera, first 45 s (into the avenue).
 quick:
   duration: 45
   sensors:
     camera: {width: 160, height: 120}
+  # 45 s: 39 s of GNSS after the init, the last 19 s under the crowns (no usable satellite);
+  # measured quick ENU RMSE 0.77 m (SPP 28.1 m, spp_loose 7.05 m).
+  checks:
+    accuracy: {enu_rmse_max: 1.5}

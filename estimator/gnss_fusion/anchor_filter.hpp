@@ -42,7 +42,7 @@ struct AnchorFilterInit {
   double yaw = 0;                                    // rad
   double drift_mps = 0;                              // c * clock drift, m/s
   std::map<int, double> clock_m;                     // c * clock bias per group, m
-  double sigma_anchor_h_m = 2.0, sigma_anchor_v_m = 4.0, sigma_yaw_rad = 0.05;
+  double sigma_anchor_h_m = 1.0, sigma_anchor_v_m = 2.0, sigma_yaw_rad = 0.05;  // 8 SPP epochs
   double t_s = 0;                                    // time of this state, s
 };
 

@@ -55,7 +55,11 @@ class GnssFusion {
   /// clocks are kept in the prior.
   void addMarginalization(MarginalizationInfo& info, Window& w, MargTerms& keep);
 
-  bool initialized() const { return initialized_; }
+  /// Whether GNSS factors constrain the local window (its gauge: position, yaw): only with
+  /// pose_coupling after the global initialization. The default anchor filter never touches
+  /// the window, so the estimator must keep holding its gauge itself. Whether the global
+  /// initialization is done (an ENU anchor exists): anchor().has_value().
+  bool initialized() const { return initialized_ && opt_.pose_coupling; }
   /// Local poses T_w_x mapped to ENU about origin_ecef (m): only frames that were in the window
   /// after the global initialization, each with the anchor/yaw of its last solve.
   std::vector<std::pair<TimeNs, Pose>> toEnu(const std::vector<std::pair<TimeNs, Pose>>& local,

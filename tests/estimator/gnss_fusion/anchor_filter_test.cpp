@@ -39,6 +39,8 @@ class AnchorFilterTest : public ::testing::Test {
     in.yaw = drive_.yaw + 0.03;
     in.drift_mps = 0.3;
     in.clock_m = {{0, 1500.0}, {1, 1510.0}, {2, 1490.0}};
+    in.sigma_anchor_h_m = 2.0;  // consistent with the initial error above
+    in.sigma_anchor_v_m = 4.0;
     AnchorFilter f;
     f.reset(in);
     GnssFusionOptions o;
