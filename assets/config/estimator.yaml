@@ -65,9 +65,9 @@ fail_max_ba: 2.5               # m/s^2
 fail_max_bg: 1.0               # rad/s
 fail_max_jump_m: 5.0           # m
 fail_min_features: 8
-fail_max_speed_mps: 3.0        # |v| above -> reset, m/s
+fail_max_speed_mps: 20.0       # |v| above -> reset, m/s (sanity bound: pushes reach 13 m/s)
 fail_wheel_excess_mps: 1.0     # |v| above the wheel speed by this (m/s) ...
-fail_wheel_excess_s: 1.0       # ... for longer than this (s) -> reset
+fail_wheel_excess_s: 4.0       # ... for longer than this (s) -> reset (a push skids ~3 s)
 
 # sensor outages: dead reckoning while the camera / IMU is out, IMU gap detection
 dead_reckoning: true
