@@ -30,7 +30,7 @@ estimator:
   # the receiver's reported std plus 0.3 m / sin(el) of model error, Huber 1.5.
   set: {gnss.enable: true, gnss.pr_sigma_m: 0.3, gnss.huber_pr: 1.5}
 checks:
-  # Measured full (seed 11, 2026-12-14): ENU RMSE 0.742 m (H 0.283, V 0.686) vs SPP 4.35 m and
+  # Measured full (seed 11, 2026-12-14): ENU RMSE 0.399 m (H 0.240, V 0.319) vs SPP 4.35 m and
   # spp_loose 1.73 m; local ATE 0.447 m (GNSS does not move the local poses).
   accuracy: {ate_pct_max: 1.0, align: se3, enu_rmse_max: 1.0}
 # --quick (CI): 160x120 camera, first 30 s (34 m of the first side).
