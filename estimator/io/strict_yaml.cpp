@@ -184,10 +184,25 @@ std::vector<double> StrictMap::getVector(const std::string& key, std::size_t n) 
   return out;
 }
 
+bool StrictMap::getStrings(const std::string& key, std::vector<std::string>& out) {
+  if (!has(key)) return false;
+  const YAML::Node l = raw(key);
+  const std::string what = "key '" + keyPath(key) + "': expected a list of strings";
+  if (!l.IsSequence()) fail(l, what);
+  out.clear();
+  for (const auto& n : l) out.push_back(text(n, what));
+  return true;
+}
+
+std::string StrictMap::text(const YAML::Node& n, const std::string& what) const {
+  if (!n.IsScalar()) fail(n, what);
+  return n.Scalar();
+}
+
 void StrictMap::finish() const {
   if (!node_.IsMap()) return;
   for (const auto& kv : node_) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = text(kv.first, "a plain key in '" + (path_.empty() ? file_ : path_) + "'");
     if (!used_.count(k)) fail(kv.first, "unknown key '" + keyPath(k) + "'");
   }
 }

@@ -70,6 +70,10 @@ class StrictMap {
   YAML::Node raw(const std::string& key);
   /// Fixed-size numeric list, e.g. a 3-vector.
   std::vector<double> getVector(const std::string& key, std::size_t n);
+  /// A list of strings under `key` (absent: `out` kept). Throws unless a list of scalars.
+  bool getStrings(const std::string& key, std::vector<std::string>& out);
+  /// The text of a scalar node (a key or a list item); throws "expected `what`" otherwise.
+  std::string text(const YAML::Node& n, const std::string& what) const;
   /// Throws for any key that was never read.
   void finish() const;
 

@@ -25,11 +25,12 @@ const std::vector<std::string>& knownFaultTypes() {
 namespace {
 
 /// Deep-merge `over` into `base` (maps merge key by key; anything else replaces).
-void mergeInto(YAML::Node base, const YAML::Node& over) {
+void mergeInto(YAML::Node base, const YAML::Node& over, const std::string& file) {
   for (const auto& kv : over) {
-    const std::string k = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) throw InputError(where(file, kv.first) + "key 'quick': expected plain keys");
+    const std::string k = kv.first.Scalar();
     if (kv.second.IsMap() && base[k] && base[k].IsMap()) {
-      mergeInto(base[k], kv.second);
+      mergeInto(base[k], kv.second, file);
     } else {
       base[k] = kv.second;
     }
@@ -54,7 +55,7 @@ void parseEstimator(StrictMap m, Scenario& s) {
   if (m.has("set")) {
     StrictMap set = m.child("set");
     for (const auto& kv : set.node()) {
-      const std::string k = kv.first.as<std::string>();
+      const std::string k = set.text(kv.first, "a plain key in 'estimator.set'");
       if (!kv.second.IsScalar()) set.fail(kv.second, "key 'estimator.set." + k + "': expected a scalar");
       s.estimator_overrides.push_back(k + "=" + kv.second.Scalar());
       set.raw(k);
@@ -63,11 +64,12 @@ void parseEstimator(StrictMap m, Scenario& s) {
   }
   if (m.has("baselines")) {
     const YAML::Node l = m.raw("baselines");
-    if (!l.IsSequence()) m.fail(l, "key 'estimator.baselines': expected a list of names");
+    const std::string what = "key 'estimator.baselines': expected a list of names";
+    if (!l.IsSequence()) m.fail(l, what);
     std::vector<std::string> known = baselineNames();
     for (const auto& v : variantNames()) known.push_back(v);
     for (const auto& n : l) {
-      const std::string name = n.as<std::string>();
+      const std::string name = m.text(n, what);
       if (std::find(known.begin(), known.end(), name) == known.end()) {
         std::string list;
         for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
@@ -114,7 +116,7 @@ Scenario loadScenario(const std::string& path, bool quick, const std::vector<std
   if (quick && root["quick"]) {
     if (!root["quick"].IsMap()) throw InputError(where(path, root["quick"]) + "key 'quick': expected a map");
     const YAML::Node q = YAML::Clone(root["quick"]);
-    mergeInto(root, q);
+    mergeInto(root, q, path);
   }
   for (const auto& o : overrides) applyOverride(root, o);
   StrictMap top(root, path);

@@ -28,13 +28,6 @@ void parseOrigin(StrictMap o, sim::GnssSimConfig& g) {
   o.finish();
 }
 
-void parseStrings(StrictMap& m, const std::string& key, std::vector<std::string>& out) {
-  if (!m.has(key)) return;
-  const YAML::Node l = m.raw(key);
-  if (!l.IsSequence()) m.fail(l, "key '" + m.keyPath(key) + "': expected a list of strings");
-  out.clear();
-  for (const auto& n : l) out.push_back(n.as<std::string>());
-}
 
 }  // namespace
 
@@ -48,8 +41,8 @@ void parseGnss(StrictMap m, sim::GnssSimConfig& g) {
   m.get("nav", nav);
   std::string start;
   if (m.get("start_time", start)) g.start_gps_s = parseGpsCalendar(m, "start_time", start);
-  parseStrings(m, "systems", g.systems);
-  parseStrings(m, "nlos_prefixes", g.nlos_prefixes);
+  m.getStrings("systems", g.systems);
+  m.getStrings("nlos_prefixes", g.nlos_prefixes);
   m.getInRange("elevation_mask_deg", g.elevation_mask_deg, 0, 89);
   m.getInRange("pr_sigma0_m", g.pr_sigma0_m, 0, 100);
   m.getInRange("dopp_sigma0_mps", g.dopp_sigma0_mps, 0, 100);

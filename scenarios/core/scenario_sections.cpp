@@ -118,7 +118,7 @@ void parseFaults(const YAML::Node& list, const std::string& file, double duratio
     f.require("end", spec.end_s);
     checkWindow(f, list[k], spec.start_s, spec.end_s, duration_s, path);
     for (const auto& kv : list[k]) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = f.text(kv.first, "a plain key in '" + path + "'");
       if (key == "type" || key == "start" || key == "end") continue;
       double v = 0;
       f.require(key, v);
@@ -149,11 +149,7 @@ void parseChecks(StrictMap m, Checks& out) {
   in.getInRange("time_max_s", out.init.time_max_s, 0.0, 1e6);
   in.finish();
   StrictMap b = m.child("baselines");
-  if (b.has("must_beat")) {
-    const YAML::Node l = b.raw("must_beat");
-    if (!l.IsSequence()) b.fail(l, "key 'checks.baselines.must_beat': expected a list of names");
-    for (const auto& n : l) out.baselines.must_beat.push_back(n.as<std::string>());
-  }
+  b.getStrings("must_beat", out.baselines.must_beat);
   b.getInRange("tolerance", out.baselines.tolerance, 0.0, 10.0);
   b.finish();
   if (m.has("detections")) {

@@ -140,6 +140,27 @@ TEST_F(ScenarioFile, RejectsUnknownBaselineAndUnrunComparison) {
   EXPECT_NE(e.find("'eskf' is not listed"), std::string::npos) << e;
 }
 
+// Found by the scenario_yaml fuzzer: a list or map where a baseline name belongs made yaml-cpp's
+// TypedBadConversion escape the loader; now an InputError naming the file, line and key.
+TEST_F(ScenarioFile, NonScalarListItemsAreInputErrors) {
+  std::string e = error(replaced(kValid, "baselines: [wheel_odometry]", "baselines: [wheel_odometry, [a]]"));
+  EXPECT_NE(e.find(path_ + ":"), std::string::npos) << e;
+  EXPECT_NE(e.find("estimator.baselines': expected a list of names"), std::string::npos) << e;
+  e = error(replaced(kValid, "  init: {mode: visual}", "  baselines: {must_beat: [{x: 1}]}"));
+  EXPECT_NE(e.find("checks.baselines.must_beat': expected a list of strings"), std::string::npos) << e;
+  const std::string input =
+      std::string(GF_TEST_DATA_DIR) + "/tests/scenarios/core/fuzz_inputs/scenario_baseline_not_scalar.yaml";
+  ASSERT_TRUE(std::filesystem::exists(input)) << input;
+  for (const bool quick : {false, true}) {
+    try {
+      loadScenario(input, quick);
+      ADD_FAILURE() << "expected gf::InputError";
+    } catch (const InputError& err) {
+      EXPECT_NE(std::string(err.what()).find(input + ":"), std::string::npos) << err.what();
+    }
+  }
+}
+
 TEST_F(ScenarioFile, NonGatingNeedsAReason) {
   const std::string e = error(replaced(kValid, "seed: 7", "seed: 7\ngating: false"));
   EXPECT_NE(e.find("gating_reason"), std::string::npos) << e;
