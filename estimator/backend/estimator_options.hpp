@@ -30,7 +30,10 @@ struct EstimatorOptions {
   // Measured (quick): no_landmarks: occlusion4 ATE 0.182 -> 0.096 m (office3 0.028 kept);
   // always: occlusion4 0.018 m, static1 0.011 -> 0.0037 m, but office3 0.028 -> 0.046 m (the
   // linearized prior is not moved with the window: it fights the hold when vision is strong).
-  std::string gauge_hold = "no_landmarks";
+  // Default off: with no_landmarks the fault-survival office loop (docs/fault-survival.md) got
+  // repeated large_acc_bias resets after vision-free stretches (motion blur 10x: 8, camera
+  // dropout 1 s: 4, IMU dropout 5 s: 7) that do not happen with it off: the same un-moved prior.
+  std::string gauge_hold = "off";
   // --- solver (Ceres) ---
   std::string trust_region = "dogleg";      // "dogleg" | "levenberg_marquardt"
   std::string linear_solver = "DENSE_SCHUR";// "DENSE_SCHUR" | "SPARSE_SCHUR" | "DENSE_QR" ...
