@@ -12,15 +12,8 @@ namespace {
 
 using namespace gf::gnss_fusion::test;
 
-class AnchorFilterTest : public ::testing::Test {
+class AnchorFilterTest : public ElkoDriveTest {
  protected:
-  void SetUp() override {
-    const std::string path = gnss::test::assetGnssFile("ELKO00USA_R_20182100000_01D_MN.rnx");
-    GF_REQUIRE_FILE(path);
-    nav_ = gnss::readRinexNav(path);
-    t0_ = navMidTime(nav_);
-    drive_.ref = enuReferenceAt(gnss::geodeticToEcef({40.8324 * M_PI / 180, -115.7631 * M_PI / 180, 1600.0}));
-  }
   RxTruth truthAt(int k) const {
     RxTruth t;
     t.pos_ecef = drive_.ecef(drive_.pw(k));
@@ -61,9 +54,6 @@ class AnchorFilterTest : public ::testing::Test {
     }
     return f;
   }
-  gnss::NavData nav_;
-  double t0_ = 0;
-  Drive drive_;
 };
 
 TEST_F(AnchorFilterTest, ConvergesToAnchorYawAndClockNoiseFree) {

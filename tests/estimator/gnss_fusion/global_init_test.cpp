@@ -13,15 +13,8 @@ namespace {
 
 using namespace gf::gnss_fusion::test;
 
-class GnssInitTest : public ::testing::Test {
+class GnssInitTest : public ElkoDriveTest {
  protected:
-  void SetUp() override {
-    const std::string path = gnss::test::assetGnssFile("ELKO00USA_R_20182100000_01D_MN.rnx");
-    GF_REQUIRE_FILE(path);
-    nav_ = gnss::readRinexNav(path);
-    t0_ = navMidTime(nav_);
-    drive_.ref = enuReferenceAt(gnss::geodeticToEcef({40.8324 * M_PI / 180, -115.7631 * M_PI / 180, 1600.0}));
-  }
   // Samples of a 12 s straight drive at 1 Hz, screened at each epoch's SPP fix.
   std::vector<InitSample> samples(std::mt19937_64* rng) const {
     std::vector<InitSample> out;
@@ -43,9 +36,6 @@ class GnssInitTest : public ::testing::Test {
     }
     return out;
   }
-  gnss::NavData nav_;
-  double t0_ = 0;
-  Drive drive_;
 };
 
 TEST_F(GnssInitTest, RecoversAnchorYawAndDriftNoiseFree) {

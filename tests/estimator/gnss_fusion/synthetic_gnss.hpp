@@ -5,6 +5,9 @@
 
 #include <random>
 #include <set>
+#include <string>
+
+#include <gtest/gtest.h>
 
 #include "estimator/gnss/geodesy.hpp"
 #include "estimator/gnss/rinex_nav.hpp"
@@ -85,6 +88,22 @@ struct Drive {
     return ref.ref_ecef + ref.R_ecef_enu * (rotZ(yaw, p_w) + anchor);
   }
   Eigen::Vector3d velEcef() const { return ref.R_ecef_enu * rotZ(yaw, vel_w); }
+};
+
+/// Fixture base: the ELKO broadcast ephemeris (skips when the file is missing), the GPS time
+/// at its middle, and a drive about ELKO's position.
+class ElkoDriveTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const std::string path = gnss::test::assetGnssFile("ELKO00USA_R_20182100000_01D_MN.rnx");
+    GF_REQUIRE_FILE(path);
+    nav_ = gnss::readRinexNav(path);
+    t0_ = navMidTime(nav_);
+    drive_.ref = enuReferenceAt(gnss::geodeticToEcef({40.8324 * M_PI / 180, -115.7631 * M_PI / 180, 1600.0}));
+  }
+  gnss::NavData nav_;
+  double t0_ = 0;  // GPS seconds
+  Drive drive_;
 };
 
 }  // namespace gf::gnss_fusion::test

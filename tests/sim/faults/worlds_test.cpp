@@ -1,5 +1,5 @@
-// Fault worlds: wall.xml (plain corridor) and hall.xml (walking people). Each loads < 2 s and
-// simulates 10 s with the camera without MuJoCo warnings; hall people cover many corners.
+// Fault worlds: wall.xml (plain corridor) and hall.xml (walking people): the hall's people cover
+// many corners. (Their load-and-drive smoke test is in tests/sim/render/worlds_catalogue_test.cpp.)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -16,25 +16,9 @@
 #include "sim/world/fault_injector.hpp"
 #include "sim/world/scene_loader.hpp"
 #include "tests/sim/core/sim_test_util.hpp"
-#include "tests/sim/core/world_smoke.hpp"
 
 namespace gf::sim {
 namespace {
-
-TEST(Worlds, WallLoadsAndSimulates) {
-  const test::WorldSmoke r = test::runWorldSmoke("wall.xml");
-  EXPECT_EQ(r.error, "");
-  EXPECT_LT(r.load_s, 2.0);
-  EXPECT_EQ(r.frames, 151);
-  EXPECT_GT(r.final_x_m, 2.0);
-}
-TEST(Worlds, HallLoadsAndSimulates) {
-  const test::WorldSmoke r = test::runWorldSmoke("hall.xml");
-  EXPECT_EQ(r.error, "");
-  EXPECT_LT(r.load_s, 2.0);
-  EXPECT_EQ(r.frames, 151);
-  EXPECT_GT(r.final_x_m, 2.0);
-}
 
 // Shi-Tomasi corners (150, quality 0.01, min distance 8 px) of a frame.
 std::vector<cv::Point2f> corners(const cv::Mat& bgr) {

@@ -31,41 +31,24 @@ SimConfig worldConfig(const std::string& world, double duration_s) {
 }
 
 
-TEST(NewWorlds, DarkroomLoadsAndSimulates) {
-  const test::WorldSmoke r = test::runWorldSmoke("darkroom.xml");
+// Every world of the catalogue loads < 2 s and drives the 10 s smoke route without a MuJoCo
+// warning (the simulator throws on one): 151 frames, ~3 m along +x.
+class WorldSmokeTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(WorldSmokeTest, LoadsAndSimulates) {
+  const test::WorldSmoke r = test::runWorldSmoke(GetParam());
   EXPECT_EQ(r.error, "");
   EXPECT_LT(r.load_s, 2.0);
   EXPECT_EQ(r.frames, 151);
   EXPECT_GT(r.final_x_m, 2.0);
 }
-TEST(NewWorlds, CorridorLoadsAndSimulates) {
-  const test::WorldSmoke r = test::runWorldSmoke("corridor.xml");
-  EXPECT_EQ(r.error, "");
-  EXPECT_LT(r.load_s, 2.0);
-  EXPECT_EQ(r.frames, 151);
-  EXPECT_GT(r.final_x_m, 2.0);
-}
-TEST(NewWorlds, CarpetLoopLoadsAndSimulates) {
-  const test::WorldSmoke r = test::runWorldSmoke("carpet_loop.xml");
-  EXPECT_EQ(r.error, "");
-  EXPECT_LT(r.load_s, 2.0);
-  EXPECT_EQ(r.frames, 151);
-  EXPECT_GT(r.final_x_m, 2.0);
-}
-TEST(NewWorlds, SlopeLoadsAndSimulates) {
-  const test::WorldSmoke r = test::runWorldSmoke("slope.xml");
-  EXPECT_EQ(r.error, "");
-  EXPECT_LT(r.load_s, 2.0);
-  EXPECT_EQ(r.frames, 151);
-  EXPECT_GT(r.final_x_m, 2.0);
-}
-TEST(NewWorlds, RoughLoadsAndSimulates) {
-  const test::WorldSmoke r = test::runWorldSmoke("rough.xml");
-  EXPECT_EQ(r.error, "");
-  EXPECT_LT(r.load_s, 2.0);
-  EXPECT_EQ(r.frames, 151);
-  EXPECT_GT(r.final_x_m, 2.0);
-}
+
+INSTANTIATE_TEST_SUITE_P(Catalogue, WorldSmokeTest,
+                         ::testing::Values("darkroom.xml", "corridor.xml", "carpet_loop.xml",
+                                           "slope.xml", "rough.xml", "wall.xml", "hall.xml"),
+                         [](const ::testing::TestParamInfo<std::string>& i) {
+                           return i.param.substr(0, i.param.find('.'));
+                         });
 
 // Pitch of the body (rad, nose up positive) from its x axis.
 double pitchOf(const Pose& T) {
