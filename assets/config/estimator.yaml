@@ -157,6 +157,6 @@ gnss:
   use_residual_check: true     # RAIM-like test against the current estimate (NLOS)
   residual_max_m: 8.0
   lowspeed_mps: 0.3            # mean horizontal window speed below -> no GNSS factors
-  pr_sigma_m: 2.0              # added zenith code std, m (/ sin el), on top of the reported std
+  pr_sigma_m: 0.3              # added zenith code std, m (/ sin el), on top of the reported std (campus_opensky, tree, switch measured with 0.3)
                                # (2.0 measured better than 0.5 on campus_opensky: ENU 1.10 vs 2.2 m)
   dopp_sigma_mps: 0.05         # added zenith range-rate std, m/s (/ sin el)
