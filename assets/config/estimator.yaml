@@ -156,7 +156,7 @@ gnss:
   min_cn0_dbhz: 25.0           # dB-Hz
   use_residual_check: true     # RAIM-like test against the current estimate (NLOS)
   residual_max_m: 8.0
-  lowspeed_mps: 0.3            # mean horizontal window speed below -> no GNSS factors
-  pr_sigma_m: 0.3              # added zenith code std, m (/ sin el), on top of the reported std (campus_opensky, tree, switch measured with 0.3)
-                               # (2.0 measured better than 0.5 on campus_opensky: ENU 1.10 vs 2.2 m)
+  lowspeed_mps: 0.3            # estimated speed at the epoch below -> epoch gated
+  pr_sigma_m: 0.3              # added zenith code std, m (/ sin el), on top of the reported std
+                               # (anchor filter: campus_opensky full ENU 0.399 m with 0.3; 2.0 suited the window-coupled mode)
   dopp_sigma_mps: 0.05         # added zenith range-rate std, m/s (/ sin el)
