@@ -63,6 +63,7 @@ nlohmann::json buildDatasetMap(const Scenario& s, const std::string& dir, const 
   writePly((fs::path(dir) / "map_gt_poses.ply").string(), pts);
   writeMapOccupancy(pts, dir);
   std::vector<Eigen::Vector3d> pw;
+  pw.reserve(pts.size());
   for (const auto& p : pts) pw.push_back(p.p.cast<double>());
   const MapAccuracy a = evaluateMap(pw, dedupReference(ref, eo.reference_cell_m), scene.peoplePath(t_end, 0.1), eo);
   const DenseMap::Stats st = map.stats();
