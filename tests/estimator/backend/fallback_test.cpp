@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "estimator/backend/estimator.hpp"
 #include "synthetic_scene.hpp"
@@ -115,6 +116,12 @@ TEST(EstimatorOutage, ShortCameraGapKeepsPosesAndRejoins) {
   EXPECT_LT(r.ate, 0.1);
 }
 
+// The "reason" of the run's first reset event ("" when there is none).
+std::string firstResetReason(const RunResult& r) {
+  const auto it = std::find_if(r.events.begin(), r.events.end(), [](const Event& e) { return e.type == "reset"; });
+  return it == r.events.end() ? std::string() : it->data.value("reason", std::string());
+}
+
 TEST(EstimatorOutage, LongCameraGapResetsAndReinitializes) {
   Outage out;
   out.cam_t0 = 3.0;
@@ -123,8 +130,7 @@ TEST(EstimatorOutage, LongCameraGapResetsAndReinitializes) {
   std::printf("11 s camera gap: ATE %.4f m, max pose gap %.3f s\n", r.ate, r.max_gap_s);
   EXPECT_EQ(count(r, "camera_lost"), 1);
   ASSERT_EQ(count(r, "reset"), 1);
-  const auto it = std::find_if(r.events.begin(), r.events.end(), [](const Event& e) { return e.type == "reset"; });
-  EXPECT_EQ(it->data["reason"], "camera_gap");
+  EXPECT_EQ(firstResetReason(r), "camera_gap");
   EXPECT_GE(count(r, "initialized"), 2);
   EXPECT_LT(r.max_gap_s, 0.075);
   EXPECT_LT(r.ate, 0.5);
@@ -139,8 +145,7 @@ TEST(EstimatorOutage, ImuGapResetsDeadReckonsAndReinitializes) {
   EXPECT_EQ(count(r, "imu_lost"), 1);
   EXPECT_EQ(count(r, "imu_recovered"), 1);
   ASSERT_EQ(count(r, "reset"), 1);
-  const auto it = std::find_if(r.events.begin(), r.events.end(), [](const Event& e) { return e.type == "reset"; });
-  EXPECT_EQ(it->data["reason"], "imu_gap");
+  EXPECT_EQ(firstResetReason(r), "imu_gap");
   EXPECT_GE(count(r, "initialized"), 2);
   EXPECT_LT(r.max_gap_s, 0.25);
   EXPECT_LT(r.ate, 0.3);

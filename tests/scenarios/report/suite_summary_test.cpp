@@ -16,7 +16,9 @@ std::string slurp(const std::string& p) {
   return ss.str();
 }
 
-TEST(SuiteSummary, EscapesXml) { EXPECT_EQ(xmlEscape("a<b & \"c\">'"), "a&lt;b &amp; &quot;c&quot;&gt;&apos;"); }
+TEST(SuiteSummary, EscapesXml) {
+  EXPECT_EQ(xmlEscape("a<b & \"c\">'"), "a&lt;b &amp; &quot;c&quot;&gt;&apos;");
+}
 
 TEST(SuiteSummary, OneJUnitCasePerCheckAndFailuresCounted) {
   const auto dir = std::filesystem::temp_directory_path() / "gf_suite_summary_test";
