@@ -24,6 +24,7 @@
 #include "estimator/backend/state.hpp"
 #include "estimator/frontend/camera_model.hpp"
 #include "estimator/frontend/feature_tracker.hpp"
+#include "estimator/monitors/consistency_verdicts.hpp"
 #include "estimator/monitors/motion_classifier.hpp"
 #include "estimator/types/calibration.hpp"
 #include "estimator/types/event.hpp"
@@ -91,6 +92,10 @@ class Estimator {
   std::vector<WindowFrame> windowFrames() const;
   /// Newest window frame (throws when empty): IMU pose, velocity, biases.
   const Frame& newest() const;
+  /// The moving-consistency check's verdicts of the newest frame it ran on (after
+  /// initialization; every landmark with an observation in that frame or judged by the
+  /// check; not judged when the check is off). Evaluation only, never read by the estimator.
+  const std::vector<FeatureVerdict>& lastConsistencyVerdicts() const { return verdicts_; }
 
  private:
   struct Pending {
@@ -175,6 +180,7 @@ class Estimator {
   std::unique_ptr<GnssFusion> gnss_;   // tightly-coupled GNSS (null when off)
   std::map<TimeNs, double> intensity_; // mean gray level per image (last window), 0-255
   FallbackState fb_;                   // sensor outages and inconsistency checks
+  std::vector<FeatureVerdict> verdicts_;  // rejectDynamic() of the newest checked frame
 };
 
 }  // namespace gf

@@ -167,20 +167,21 @@ void Estimator::monitorNewest() {
 }
 
 void Estimator::rejectDynamic(const FrameFeatures& ff) {
-  int n_dynamic = 0, checked = 0;
-  double max_px = 0;
+  ConsistencyResult r;
   if (opt_.use_consistency_check) {
     ConsistencyOptions co;
     co.reproj_px = opt_.dynamic_reproj_px;
     co.err3d_m = opt_.dynamic_err3d_m;
     co.min_depth_m = opt_.min_depth_m;
     co.max_depth_m = opt_.max_depth_m;
-    const ConsistencyResult r = checkConsistency(fm_, window_.cameraPoses(calib_.T_i_c), co);
-    for (int id : r.dynamic) fm_.landmarks().erase(id);
-    n_dynamic = static_cast<int>(r.dynamic.size());
-    checked = r.checked;
-    max_px = r.max_reproj_px;
+    r = checkConsistency(fm_, window_.cameraPoses(calib_.T_i_c), co);
   }
+  std::unordered_map<FrameId, TimeNs> frame_t;  // for the verdicts (evaluation only)
+  for (std::size_t k = 0; k < window_.size(); ++k) frame_t[window_[k].id] = window_[k].t_ns;
+  verdicts_ = consistencyVerdicts(fm_, r, window_.back().id, frame_t);
+  for (int id : r.dynamic) fm_.landmarks().erase(id);
+  const int n_dynamic = static_cast<int>(r.dynamic.size()), checked = r.checked;
+  const double max_px = r.max_reproj_px;
   DepthValidationResult dv;
   if (opt_.use_depth_validation && opt_.use_depth) {
     DepthValidationOptions o;

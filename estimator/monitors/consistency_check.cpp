@@ -27,6 +27,7 @@ ConsistencyResult checkConsistency(const FeatureManager& fm, const CameraPoses& 
     }
     if (n + 1 < o.min_obs) continue;
     ++r.checked;
+    r.judged.push_back(l.id);
     reproj /= n;
     r.max_reproj_px = std::max(r.max_reproj_px, reproj);
     if (reproj > o.reproj_px || (n3d > 0 && err3d / n3d > o.err3d_m)) r.dynamic.push_back(l.id);

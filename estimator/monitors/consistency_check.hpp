@@ -24,6 +24,7 @@ struct ConsistencyOptions {
 struct ConsistencyResult {
   int checked = 0;                // landmarks with >= 1 observation besides the anchor
   std::vector<int> dynamic;       // landmark ids judged dynamic
+  std::vector<int> judged;        // landmark ids judged (the `checked` ones), dynamic or not
   double max_reproj_px = 0;       // largest mean residual seen, px at focal 600
 };
 
