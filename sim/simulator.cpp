@@ -16,6 +16,16 @@ const Calibration& Simulator::calibration() const { return impl_->calib; }
 
 const std::vector<TruthSample>& Simulator::truth() const { return impl_->truth; }
 
+void Simulator::takeTruth(std::vector<TruthSample>& out) {
+  out.insert(out.end(), impl_->truth.begin(), impl_->truth.end());
+  impl_->truth.clear();  // capacity kept: the same pages are reused, untouched ones stay free
+}
+
+void Simulator::takeWheelTruth(std::vector<WheelTruthSample>& out) {
+  out.insert(out.end(), impl_->wheel_truth.begin(), impl_->wheel_truth.end());
+  impl_->wheel_truth.clear();
+}
+
 const std::vector<FaultEvent>& Simulator::faultTimeline() const {
   return impl_->faults->timeline();
 }

@@ -52,8 +52,11 @@ class Simulator {
   /// Calibration as a user of the real robot would have it (nominal values, written with the
   /// dataset).
   const Calibration& calibration() const;
-  /// Ground truth so far, at physics rate.
+  /// Ground truth so far, at physics rate (the samples not taken by takeTruth).
   const std::vector<TruthSample>& truth() const;
+  /// Moves the truth samples so far to the end of `out` and forgets them (long runs stream
+  /// truth instead of keeping it: truth() then holds only what came after).
+  void takeTruth(std::vector<TruthSample>& out);
   const std::vector<FaultEvent>& faultTimeline() const;
   /// Renders a segmentation pass with every camera frame (off by default; call before the
   /// first next()). Costs a second render pass per frame.
@@ -64,6 +67,8 @@ class Simulator {
   bool takeSegment(TimeNs t_ns, cv::Mat& mask);
   /// Per-wheel contact truth so far, every 10 ms (slip = rim_mps - ground_mps).
   const std::vector<WheelTruthSample>& wheelTruth() const;
+  /// Like takeTruth, for the wheel truth.
+  void takeWheelTruth(std::vector<WheelTruthSample>& out);
   double time() const;  // s
 
  private:

@@ -15,6 +15,7 @@
 #include "scenarios/run/progress.hpp"
 #include "scenarios/run/run_outputs.hpp"
 #include "scenarios/run/sim_truth.hpp"
+#include "scenarios/run/sim_truth_stream.hpp"
 #include "scenarios/run/truth_stream.hpp"
 #include "scenarios/run/variants.hpp"
 #include "sim/dataset/dataset_writer.hpp"
@@ -159,11 +160,15 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
   EventLog events((fs::path(opts.out_dir) / "events.jsonl").string(), gradedEvents(scenario));
   TruthStream truth(truthPaths(scenario, opts.out_dir));
   std::vector<StampedPose> new_truth;
-  sim::LabelTimes label_times;  // rows of labels.csv (live sim only)
+  sim::LabelTimes label_times;  // rows of labels.csv (live sim, history kept)
+  // Live sim and nothing needs the whole truth history: stream it (the simulator forgets it).
+  std::unique_ptr<SimTruthSink> sink;
+  if (source.simulator() && !writer && !map) sink = std::make_unique<SimTruthSink>(opts.out_dir, source.calibration());
   const auto wall0 = Clock::now();
   rec.source_ms = drive(source, [&](const Measurement& m) {
     if (writer) writer->write(m);
-    if (source.simulator()) noteLabelTime(m, label_times);
+    if (sink) sink->note(m);
+    else if (source.simulator()) noteLabelTime(m, label_times);
     noteTruthStamp(m, truth);
     const auto t0 = Clock::now();
     estimator.feed(m);
@@ -176,6 +181,7 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
       v.second->drainEvents();
     }
     rec.sim_time_s = toSec(timeOf(m));
+    if (sink) return sink->pull(*source.simulator(), truth);
     new_truth.clear();
     source.takeTruth(new_truth, false);
     truth.add(new_truth);
@@ -183,7 +189,8 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
   rec.wall_ms = msSince(wall0);
   for (auto& e : estimator.drainEvents()) events.add(std::move(e));
   new_truth.clear();
-  source.takeTruth(new_truth, true);
+  if (sink) sink->finish(*source.simulator(), truth);  // also labels.csv and faults.jsonl
+  else source.takeTruth(new_truth, true);
   truth.add(new_truth);
   truth.commit();
   events.commit();
@@ -211,7 +218,7 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
   }
   if (writer) finishRecording(scenario, source, *writer, opts.record_dir, label_times, rec.faults);
   // Cheap truth files in the run folder; labels.csv also grades label-truth detections.
-  if (source.simulator()) writeSimTruth(opts.out_dir, *source.simulator(), label_times, false);
+  if (source.simulator() && !sink) writeSimTruth(opts.out_dir, *source.simulator(), label_times, false);
   const std::string labels = source.simulator() ? (fs::path(opts.out_dir) / "labels.csv").string()
                                                 : source.labelsPath();
   if (!labels.empty()) rec.labels = readFrameLabels(labels);

@@ -20,7 +20,9 @@ using dataset::formatDouble;
 
 bool activeAt(const FaultEvent& f, double t_s) { return t_s >= f.start_s && t_s < f.end_s; }
 
-bool cameraDegradedAt(const std::vector<FaultEvent>& faults, double t_s) {
+}  // namespace
+
+bool cameraDegradedAt(double t_s, const std::vector<FaultEvent>& faults) {
   static const char* types[] = {"occlusion", "darkness", "motion_blur", "light_change",
                                 "camera_dropout"};
   for (const FaultEvent& f : faults)
@@ -37,20 +39,43 @@ bool wheelSlipped(const WheelTruthSample& w, double slip) {
   return false;
 }
 
-}  // namespace
+bool wheelFaultAt(double t_s, const std::vector<FaultEvent>& faults) {
+  for (const FaultEvent& f : faults)
+    if (invalidatesWheelOdometry(f.type) && activeAt(f, t_s)) return true;
+  return false;
+}
+
+bool stillSample(const TruthSample& s, const LabelOptions& opt) {
+  return s.v_w.norm() < opt.still_speed_mps && s.omega_b.norm() < opt.still_rate_dps * M_PI / 180.0;
+}
+
+void writeLabelRow(std::ostream& o, TimeNs t, int stream, bool stationary, bool wheel_invalid,
+                   bool camera_degraded) {
+  o << t << ',' << (stream == 0 ? "wheel" : "rgbd") << ',' << (stationary ? 1 : 0) << ','
+    << (wheel_invalid ? 1 : 0) << ',' << (camera_degraded ? 1 : 0) << '\n';
+}
+
+FrameTruthWriter::FrameTruthWriter(const std::string& dir, const Calibration& calib)
+    : T_b_i_(calib.T_b_i),
+      T_b_c_(calib.T_b_i * calib.T_i_c),
+      cam_((fs::path(dir) / "groundtruth_cam.tum").string()),
+      imu_((fs::path(dir) / "groundtruth_imu.tum").string()) {}
+
+void FrameTruthWriter::add(const TruthSample& s) {
+  cam_.add({toSec(s.t_ns), s.T_w_b * T_b_c_});
+  imu_.add({toSec(s.t_ns), s.T_w_b * T_b_i_});
+}
+
+void FrameTruthWriter::commit() {
+  cam_.commit();
+  imu_.commit();
+}
 
 void writeFrameTruth(const std::string& dir, const std::vector<TruthSample>& truth,
                      const Calibration& calib) {
-  // Streamed pose by pose (a 30 min run has 1.8 M physics-rate samples: no copies).
-  const Pose T_b_i = calib.T_b_i, T_b_c = calib.T_b_i * calib.T_i_c;
-  TumWriter cam((fs::path(dir) / "groundtruth_cam.tum").string());
-  TumWriter imu((fs::path(dir) / "groundtruth_imu.tum").string());
-  for (const TruthSample& s : truth) {
-    cam.add({toSec(s.t_ns), s.T_w_b * T_b_c});
-    imu.add({toSec(s.t_ns), s.T_w_b * T_b_i});
-  }
-  cam.commit();
-  imu.commit();
+  FrameTruthWriter w(dir, calib);
+  for (const TruthSample& s : truth) w.add(s);
+  w.commit();
 }
 
 void writeWheelTruth(const std::string& path, const std::vector<WheelTruthSample>& wheels) {
@@ -71,16 +96,12 @@ bool stationaryAt(const std::vector<TruthSample>& truth, TimeNs t, const LabelOp
   auto it = std::upper_bound(truth.begin(), truth.end(), t,
                              [](TimeNs x, const TruthSample& s) { return x < s.t_ns; });
   if (it == truth.begin()) return false;
-  const TruthSample& s = *std::prev(it);
-  return s.v_w.norm() < opt.still_speed_mps &&
-         s.omega_b.norm() < opt.still_rate_dps * M_PI / 180.0;
+  return stillSample(*std::prev(it), opt);
 }
 
 bool wheelInvalidAt(TimeNs t, const std::vector<FaultEvent>& faults,
                     const std::vector<WheelTruthSample>& wheels, const LabelOptions& opt) {
-  const double t_s = toSec(t);
-  for (const FaultEvent& f : faults)
-    if (invalidatesWheelOdometry(f.type) && activeAt(f, t_s)) return true;
+  if (wheelFaultAt(toSec(t), faults)) return true;
   const TimeNs t0 = t - toNs(opt.wheel_period_s);
   auto it = std::upper_bound(wheels.begin(), wheels.end(), t0,
                              [](TimeNs x, const WheelTruthSample& w) { return x < w.t_ns; });
@@ -97,13 +118,10 @@ void writeLabels(const std::string& path, const LabelTimes& times,
   for (TimeNs t : times.rgbd) rows.emplace_back(t, 1);
   std::stable_sort(rows.begin(), rows.end());
   writeFileAtomically(path, [&](std::ostream& o) {
-    o << "t_ns,stream,stationary,wheel_invalid,camera_degraded\n";
-    for (const auto& [t, stream] : rows) {
-      o << t << ',' << (stream == 0 ? "wheel" : "rgbd") << ','
-        << (stationaryAt(truth, t, opt) ? 1 : 0) << ','
-        << (wheelInvalidAt(t, faults, wheels, opt) ? 1 : 0) << ','
-        << (cameraDegradedAt(faults, toSec(t)) ? 1 : 0) << '\n';
-    }
+    o << labelsHeader();
+    for (const auto& [t, stream] : rows)
+      writeLabelRow(o, t, stream, stationaryAt(truth, t, opt), wheelInvalidAt(t, faults, wheels, opt),
+                    cameraDegradedAt(toSec(t), faults));
   });
 }
 

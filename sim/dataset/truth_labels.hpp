@@ -8,9 +8,11 @@
 //   faults.jsonl          the fault timeline with parameters and the truth each fault implies
 #pragma once
 
+#include <ostream>
 #include <string>
 #include <vector>
 
+#include "estimator/io/tum_writer.hpp"
 #include "estimator/types/calibration.hpp"
 #include "sim/simulator.hpp"
 
@@ -30,7 +32,20 @@ struct LabelTimes {
   std::vector<TimeNs> rgbd;   // camera frames
 };
 
-/// groundtruth_cam.tum and groundtruth_imu.tum in `dir`. Throws std::runtime_error on I/O.
+/// groundtruth_cam.tum and groundtruth_imu.tum in `dir`, written sample by sample (temporary
+/// names until commit(): long runs keep nothing in memory). Throws std::runtime_error on I/O.
+class FrameTruthWriter {
+ public:
+  FrameTruthWriter(const std::string& dir, const Calibration& calib);
+  void add(const TruthSample& s);
+  void commit();
+
+ private:
+  Pose T_b_i_, T_b_c_;  // IMU and camera optical frame in the body
+  TumWriter cam_, imu_;
+};
+
+/// The same for a whole truth history (FrameTruthWriter over every sample, committed).
 void writeFrameTruth(const std::string& dir, const std::vector<TruthSample>& truth,
                      const Calibration& calib);
 
@@ -54,7 +69,15 @@ void writeLabels(const std::string& path, const LabelTimes& times,
 /// faults.jsonl: {"type","start","end","params":{..},"truth":".."} per line (start/end in s).
 void writeFaultTimeline(const std::string& path, const std::vector<FaultEvent>& faults);
 
-/// Label functions (exposed for tests).
+/// Label functions (exposed for tests and for LabelStream, label_stream.hpp).
+bool stillSample(const TruthSample& s, const LabelOptions& opt = {});  // the stationary rule
+bool wheelSlipped(const WheelTruthSample& w, double slip_mps);           // one wheel-truth sample
+bool wheelFaultAt(double t_s, const std::vector<FaultEvent>& faults);    // invalidating fault on
+bool cameraDegradedAt(double t_s, const std::vector<FaultEvent>& faults);
+/// One labels.csv row (stream 0 = wheel, 1 = rgbd).
+void writeLabelRow(std::ostream& o, TimeNs t, int stream, bool stationary, bool wheel_invalid,
+                   bool camera_degraded);
+inline const char* labelsHeader() { return "t_ns,stream,stationary,wheel_invalid,camera_degraded\n"; }
 bool stationaryAt(const std::vector<TruthSample>& truth, TimeNs t, const LabelOptions& opt = {});
 bool wheelInvalidAt(TimeNs t, const std::vector<FaultEvent>& faults,
                     const std::vector<WheelTruthSample>& wheels, const LabelOptions& opt = {});

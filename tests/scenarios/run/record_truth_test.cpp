@@ -1,6 +1,7 @@
 // record/run write the sim truth files next to the data (docs/dataset-format.md).
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -111,6 +112,37 @@ TEST(RecordTruth, RunFolderCarriesTruthAndGradesLabelDetections) {
   int invalid = 0;
   for (const auto& l : labels) invalid += l.wheel_invalid;
   EXPECT_EQ(d["truth_frames"].get<int>(), invalid);  // every estimator frame is a camera frame
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// A plain run streams the sim truth (the simulator forgets it); with --record the whole
+// history is kept. Both must write the same truth files into the run folder.
+TEST(RecordTruth, StreamedRunTruthEqualsTheWholeHistoryFiles) {
+  const Scenario s = tinyScenario();
+  RunOptions opts;
+  opts.baselines = false;
+  opts.plots = false;
+  const fs::path base = fs::path(::testing::TempDir()) / "record_truth_stream";
+  fs::remove_all(base);
+  opts.out_dir = (base / "streamed").string();
+  auto a = makeSimSource(s.sim);
+  runScenario(s, *a, opts);
+  EXPECT_TRUE(a->simulator()->truth().empty());  // streamed out, nothing kept
+  opts.out_dir = (base / "history").string();
+  opts.record_dir = (base / "dataset").string();
+  auto b = makeSimSource(s.sim);
+  runScenario(s, *b, opts);
+  EXPECT_GT(b->simulator()->truth().size(), 1000u);  // 1.5 s at 1 kHz kept for the dataset
+  for (const char* f : {"groundtruth.tum", "groundtruth_cam.tum", "groundtruth_imu.tum",
+                        "labels.csv", "faults.jsonl", "trajectory.tum"}) {
+    const std::string x = slurp(base / "streamed" / f);
+    EXPECT_GT(x.size(), 50u) << f;
+    EXPECT_EQ(x, slurp(base / "history" / f)) << f;
+  }
 }
 
 // Regression: a robot suspended from t = 0 with its wheels driven made the stationary
