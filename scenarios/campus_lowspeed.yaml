@@ -35,6 +35,10 @@ estimator:
   set: {gnss.enable: true, gnss.pr_sigma_m: 0.3, gnss.huber_pr: 1.5}
 checks:
   accuracy: {ate_rmse_max: 0.63, align: se3}
+  # Issue #8: no GNSS measurement while the ground-truth horizontal body speed is < 0.3 m/s, on
+  # >= 95 % of the GNSS epochs the fusion processed after its initialization (metrics.gnss.lowspeed;
+  # docs/gnss-checks.md).
+  gnss: {lowspeed_gated_min: 0.95}
 # --quick (CI): 160x120 camera, first 45 s (the first crawl and stop, and the fast part after).
 quick:
   duration: 45

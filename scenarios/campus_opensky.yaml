@@ -25,7 +25,8 @@ sensors:
   gnss: {enabled: true, rate_hz: 1, start_time: "2018-07-29 12:00:00", elevation_mask_deg: 10}
 estimator:
   config: config/estimator.yaml
-  baselines: [wheel_odometry, spp, spp_loose]
+  # no_gnss: the same estimator with gnss.enable=false (the drift check's baseline).
+  baselines: [wheel_odometry, spp, spp_loose, no_gnss]
   # GNSS fusion (#8) on: anchor filter (estimator/gnss_fusion/anchor_filter.hpp), weights from
   # the receiver's reported std plus 0.3 m / sin(el) of model error, Huber 1.5.
   set: {gnss.enable: true, gnss.pr_sigma_m: 0.3, gnss.huber_pr: 1.5}
@@ -33,6 +34,11 @@ checks:
   # Measured full (seed 11, 2026-12-14): ENU RMSE 0.399 m (H 0.240, V 0.319) vs SPP 4.35 m and
   # spp_loose 1.73 m; local ATE 0.447 m (GNSS does not move the local poses).
   accuracy: {ate_pct_max: 1.0, align: se3, enu_rmse_max: 1.0}
+  # Issue #8: ENU RMSE below SPP's, and horizontal ENU drift lower than without GNSS: the
+  # no_gnss local trajectory is placed in ENU by its first pose (truth position + yaw there, a
+  # perfect start it could not have alone), both are graded by their horizontal RMSE over the
+  # common span per metre travelled (docs/gnss-checks.md).
+  gnss: {enu_must_beat: [spp], drift_must_beat: [no_gnss]}
 # --quick (CI): 160x120 camera, first 30 s (34 m of the first side).
 quick:
   duration: 30

@@ -33,6 +33,9 @@ checks:
   # Measured full (seed 12): ENU RMSE 0.476 m (H 0.338, V 0.335) vs SPP 18.3 m, spp_loose 6.20 m;
   # local ATE 0.430 m. Quick: NLOS satellite-epochs (filter running) 130 of 130 rejected.
   accuracy: {ate_pct_max: 1.0, align: se3, enu_rmse_max: 1.0}
+  # Issue #8: >= 80 % of the NLOS satellite-epochs of the sim's truth log (tracked, at epochs whose
+  # anchor-filter update ran) rejected by the screening (metrics.gnss.nlos; docs/gnss-checks.md).
+  gnss: {nlos_rejected_min: 0.8}
 # --quick (CI): 160x120 camera, first 45 s (into the avenue).
 quick:
   duration: 45

@@ -44,11 +44,23 @@ struct DetectionSpec {
   std::string key() const { return truth + "->" + event; }
 };
 
+/// GNSS fusion checks (issue #8) on metrics.gnss (scenarios/run/gnss_eval.hpp, docs/gnss-checks.md).
+struct GnssCheck {
+  double lowspeed_mps = 0.3;        // ground-truth horizontal speed below -> no GNSS may be used, m/s
+  double lowspeed_gated_min = -1;   // share of such epochs (fusion running) gated; < 0: not checked
+  double fast_gated_max = -1;       // share of faster epochs gated for speed; < 0: not checked
+  double nlos_rejected_min = -1;    // share of NLOS satellite-epochs (sim truth) rejected; < 0: not checked
+  std::vector<std::string> enu_must_beat;    // baselines whose ENU RMSE (no alignment) must be larger
+  std::vector<std::string> drift_must_beat;  // local estimators (e.g. no_gnss) whose horizontal ENU
+                                             // drift (placed by their first pose) must be larger
+};
+
 struct Checks {
   AccuracyCheck accuracy;
   InitCheck init;
   BaselineCheck baselines;
   std::vector<DetectionSpec> detections;
+  GnssCheck gnss;
 };
 
 struct Scenario {

@@ -172,6 +172,14 @@ void parseChecks(StrictMap m, Checks& out) {
       out.detections.push_back(spec);
     }
   }
+  StrictMap g = m.child("gnss");  // GNSS fusion checks (#8), docs/gnss-checks.md
+  g.getInRange("lowspeed_mps", out.gnss.lowspeed_mps, 0.01, 10.0);
+  g.getInRange("lowspeed_gated_min", out.gnss.lowspeed_gated_min, 0.0, 1.0);
+  g.getInRange("fast_gated_max", out.gnss.fast_gated_max, 0.0, 1.0);
+  g.getInRange("nlos_rejected_min", out.gnss.nlos_rejected_min, 0.0, 1.0);
+  g.getStrings("enu_must_beat", out.gnss.enu_must_beat);
+  g.getStrings("drift_must_beat", out.gnss.drift_must_beat);
+  g.finish();
   m.finish();
 }
 

@@ -1,5 +1,7 @@
 #include "scenarios/run/checks.hpp"
 
+#include <initializer_list>
+
 #include <fmt/format.h>
 
 namespace gf {
@@ -21,6 +23,70 @@ CheckResult upperBound(const std::string& name, const nlohmann::json& value, dou
 
 nlohmann::json field(const nlohmann::json& j, const char* key) {
   return j.contains(key) ? j.at(key) : nlohmann::json();
+}
+
+/// value >= bound, where a missing (null) value fails; `counts` explains the share.
+CheckResult lowerBound(const std::string& name, const nlohmann::json& value, double bound,
+                       const std::string& counts) {
+  CheckResult r{name, value, bound, false, ""};
+  if (!value.is_number()) {
+    r.detail = "not measurable (" + counts + ")";
+    return r;
+  }
+  r.passed = value.get<double>() >= bound;
+  r.detail = fmt::format("{:.4g} {} {:.4g} ({})", value.get<double>(), r.passed ? ">=" : "<", bound, counts);
+  return r;
+}
+
+/// ours < theirs (strictly), null on either side fails.
+CheckResult lowerThan(const std::string& name, const nlohmann::json& ours, const nlohmann::json& theirs,
+                      const std::string& what, const std::string& base) {
+  CheckResult r{name, ours, theirs, false, ""};
+  if (!theirs.is_number()) r.detail = "baseline '" + base + "' has no " + what + " (not run, or not measurable)";
+  else if (!ours.is_number()) r.detail = "no " + what + " for the estimator";
+  else {
+    r.passed = ours.get<double>() < theirs.get<double>();
+    r.detail = fmt::format("{} {:.4g} {} {} {:.4g}", what, ours.get<double>(), r.passed ? "<" : ">=", base,
+                           theirs.get<double>());
+  }
+  return r;
+}
+
+nlohmann::json at(const nlohmann::json& j, std::initializer_list<const char*> path) {
+  const nlohmann::json* p = &j;
+  for (const char* k : path) {
+    if (!p->is_object() || !p->contains(k)) return nullptr;
+    p = &(*p)[k];
+  }
+  return *p;
+}
+
+void gnssChecks(const GnssCheck& c, const nlohmann::json& metrics, const nlohmann::json& baselines,
+                std::vector<CheckResult>& out) {
+  const nlohmann::json g = field(metrics, "gnss");
+  const nlohmann::json ls = at(g, {"lowspeed"}), nl = at(g, {"nlos"});
+  const auto n = [](const nlohmann::json& j, const char* k) { return at(j, {k}).dump(); };
+  const std::string none = "no metrics.gnss: GNSS off in the simulator";
+  const std::string slow = g.is_null() ? none
+                                       : n(ls, "slow_gated") + " of " + n(ls, "slow_epochs") + " epochs with truth speed < " +
+                                             fmt::format("{:g}", c.lowspeed_mps) + " m/s (fusion running) gated";
+  const std::string nlos = g.is_null() ? none
+                           : nl.contains("error") ? nl["error"].get<std::string>()
+                                                  : n(nl, "rejected") + " of " + n(nl, "sat_epochs") +
+                                                        " NLOS satellite-epochs (update ran) rejected";
+  if (c.lowspeed_gated_min >= 0)
+    out.push_back(lowerBound("gnss.lowspeed_gated_share", at(g, {"lowspeed_gated_share"}), c.lowspeed_gated_min, slow));
+  if (c.fast_gated_max >= 0)
+    out.push_back(upperBound("gnss.fast_gated_share", at(g, {"fast_gated_share"}), c.fast_gated_max, ""));
+  if (c.nlos_rejected_min >= 0)
+    out.push_back(lowerBound("gnss.nlos_rejected_share", at(g, {"nlos_rejected_share"}), c.nlos_rejected_min, nlos));
+  for (const auto& b : c.enu_must_beat)
+    out.push_back(lowerThan("gnss.enu_beats." + b, field(metrics, "enu_rmse_m"),
+                            at(baselines, {b.c_str(), "enu", "ate_rmse_m"}), "ENU RMSE [m]", b));
+  for (const auto& b : c.drift_must_beat)
+    out.push_back(lowerThan("gnss.drift_beats." + b, at(g, {"enu_drift", "h_drift_pct"}),
+                            at(g, {"enu_drift", "baselines", b.c_str(), "h_drift_pct"}),
+                            "horizontal ENU drift [% of distance]", b));
 }
 
 }  // namespace
@@ -83,6 +149,7 @@ std::vector<CheckResult> evaluateChecks(const Checks& checks, const nlohmann::js
     }
     out.push_back(r);
   }
+  gnssChecks(checks.gnss, metrics, baselines, out);
   return out;
 }
 

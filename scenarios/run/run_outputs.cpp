@@ -9,6 +9,7 @@
 #include "scenarios/report/timeline_plot.hpp"
 #include "scenarios/run/checks.hpp"
 #include "scenarios/run/detection.hpp"
+#include "scenarios/run/gnss_eval.hpp"
 #include "scenarios/run/metrics.hpp"
 
 namespace gf {
@@ -67,6 +68,7 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
   if (gnss) {
     metrics["enu"] = accuracyMetrics(rec.truth, rec.estimate_enu, eval::AlignMode::NONE);
     metrics["enu_rmse_m"] = metrics["enu"].contains("ate_rmse_m") ? metrics["enu"]["ate_rmse_m"] : nlohmann::json();
+    metrics["gnss"] = gnssMetrics(s, rec.events, rec.truth, rec.estimate_enu, rec.baselines);  // gnss_eval.hpp
   }
   metrics["events"] = rec.event_count;
   if (!rec.map_metrics.is_null()) metrics.update(rec.map_metrics);

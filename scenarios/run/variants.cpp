@@ -16,6 +16,8 @@ const std::map<std::string, std::vector<std::string>>& table() {
       {"no_anomaly_detection", {"use_wheel_anomaly=false"}},  // wheel factors never dropped
       {"no_consistency_check", {"use_consistency_check=false"}},  // dynamic features kept
       {"no_zupt", {"use_zupt=false"}},                    // no zero-velocity update
+      {"no_gnss", {"gnss.enable=false"}},                 // GNSS scenarios: the local estimate only
+      {"no_lowspeed_gating", {"gnss.use_lowspeed_gate=false"}},  // GNSS used at any speed
   };
   return t;
 }

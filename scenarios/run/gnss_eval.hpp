@@ -1,0 +1,63 @@
+// GNSS fusion metrics of a run (issue #8), measured from the estimator's events and the
+// simulator's truth, never from estimator internals (docs/gnss-checks.md):
+//  - low-speed gating: of the GNSS epochs the fusion processed while running (anchor filter /
+//    factors could have been used: gnss_epoch.gated != "not_initialized") whose ground-truth
+//    horizontal body speed is below the bound, the share with no GNSS measurement used
+//    (gated = "lowspeed" and pr_used = 0);
+//  - NLOS rejection: of the tracked NLOS satellite-epochs of the sim's truth log, at epochs
+//    whose update ran (gated = "none"), the share with a gnss_satellite_rejected event;
+//  - ENU drift: horizontal ENU error of the estimate vs local estimators (e.g. the no_gnss
+//    variant) placed in ENU by their first pose only, over the common time span.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "estimator/io/tum.hpp"
+#include "estimator/types/event.hpp"
+#include "scenarios/core/scenario.hpp"
+#include "sim/gnss/gnss_truth.hpp"
+
+namespace gf {
+
+using NamedTrajectories = std::vector<std::pair<std::string, std::vector<StampedPose>>>;
+
+/// Ground-truth pose at t (s) interpolated between the two bracketing samples (truth sorted by
+/// time); false outside the truth's span.
+bool truthPoseAt(const std::vector<StampedPose>& truth, double t, Pose& out);
+
+/// Horizontal speed (m/s) of the truth at t: central difference over [t - h, t + h] (clamped to
+/// the truth's span); negative when the truth does not cover t.
+double truthHorizontalSpeed(const std::vector<StampedPose>& truth, double t, double half_window_s = 0.05);
+
+/// {"lowspeed_gated_share": share or null (no such epoch), "fast_gated_share": share of the
+/// faster epochs gated for speed or null, "lowspeed": counts}; lowspeed_mps: truth speed bound.
+nlohmann::json lowSpeedGatingMetrics(const std::vector<Event>& events, const std::vector<StampedPose>& truth,
+                                     double lowspeed_mps);
+
+/// {"nlos_rejected_share": share or null, "los_rejected_share": ..., "nlos": counts by reason
+/// and the epochs skipped by gating status}. log null or empty: shares null with "error".
+nlohmann::json nlosRejectionMetrics(const std::vector<Event>& events, const sim::GnssTruthLog* log);
+
+/// Horizontal errors of one trajectory against the truth at its stamps in [t0, t1] (s), after
+/// mapping each position through p -> Rz(yaw) p + offset: {"h_rmse_m", "h_final_m", "poses"}
+/// (null values without a pose in the span).
+nlohmann::json horizontalErrors(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& traj,
+                                double t0, double t1, double yaw_rad, const Eigen::Vector3d& offset);
+
+/// ENU drift comparison: the span is where the estimate's ENU trajectory, every named local
+/// trajectory and the truth overlap; the locals are placed by their first pose (position + yaw
+/// of the truth there). {"span_s", "distance_m", "estimator": {..., "h_drift_pct"},
+/// "baselines": {name: {...}}}; h_drift_pct = 100 * horizontal RMSE / distance travelled.
+nlohmann::json enuDriftMetrics(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& est_enu,
+                               const NamedTrajectories& locals);
+
+/// metrics.gnss of a GNSS scenario: the three above, for the baselines named by
+/// checks.gnss.drift_must_beat plus "no_gnss" when it ran.
+nlohmann::json gnssMetrics(const Scenario& s, const std::vector<Event>& events, const std::vector<StampedPose>& truth,
+                           const std::vector<StampedPose>& est_enu, const NamedTrajectories& baselines);
+
+}  // namespace gf

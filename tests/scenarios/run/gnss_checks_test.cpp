@@ -1,0 +1,123 @@
+// checks.gnss: strict parsing (scenario_sections.cpp) and evaluation (checks.cpp).
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "estimator/io/strict_yaml.hpp"
+#include "scenarios/run/checks.hpp"
+
+namespace gf {
+namespace {
+
+const char* kScenario = R"(name: g1
+world: flat
+duration: 10
+route:
+  waypoints:
+    - {x: 3, y: 0}
+estimator:
+  baselines: [spp, no_gnss]
+checks:
+  accuracy: {enu_rmse_max: 1.0}
+  gnss: {lowspeed_gated_min: 0.95, nlos_rejected_min: 0.8, enu_must_beat: [spp], drift_must_beat: [no_gnss]}
+)";
+
+std::string writeTemp(const std::string& text) {
+  const auto p = std::filesystem::temp_directory_path() /
+                 ("gf_gnss_checks_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + ".yaml");
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+TEST(GnssChecks, ParsesTheGnssSection) {
+  const std::string path = writeTemp(kScenario);
+  const Scenario s = loadScenario(path);
+  std::remove(path.c_str());
+  EXPECT_DOUBLE_EQ(s.checks.gnss.lowspeed_gated_min, 0.95);
+  EXPECT_DOUBLE_EQ(s.checks.gnss.nlos_rejected_min, 0.8);
+  EXPECT_DOUBLE_EQ(s.checks.gnss.lowspeed_mps, 0.3);  // default
+  EXPECT_LT(s.checks.gnss.fast_gated_max, 0);         // not checked
+  ASSERT_EQ(s.checks.gnss.drift_must_beat.size(), 1u);
+  EXPECT_EQ(s.checks.gnss.drift_must_beat[0], "no_gnss");
+  EXPECT_EQ(s.checks.gnss.enu_must_beat, std::vector<std::string>{"spp"});
+}
+
+TEST(GnssChecks, UnknownKeyAndOutOfRangeAreFileLineErrors) {
+  std::string text = kScenario;
+  const std::string bad = text.replace(text.find("nlos_rejected_min"), 17, "nlos_reject_min");
+  const std::string path = writeTemp(bad);
+  try {
+    loadScenario(path);
+    ADD_FAILURE() << "unknown key accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(path + ":11:"), std::string::npos) << m;
+    EXPECT_NE(m.find("checks.gnss.nlos_reject_min"), std::string::npos) << m;
+  }
+  std::string text2 = kScenario;
+  std::ofstream(path) << text2.replace(text2.find("0.95"), 4, "1.5");
+  EXPECT_THROW(loadScenario(path), InputError);  // a share above 1
+  std::remove(path.c_str());
+}
+
+nlohmann::json gnssMetricsJson(double gated, double nlos) {
+  return {{"enu_rmse_m", 0.8},
+          {"gnss", {{"lowspeed_gated_share", gated}, {"lowspeed", {{"slow_gated", 19}, {"slow_epochs", 20}}},
+                    {"nlos_rejected_share", nlos}, {"nlos", {{"rejected", 7}, {"sat_epochs", 10}}},
+                    {"enu_drift", {{"h_drift_pct", 0.5}, {"baselines", {{"no_gnss", {{"h_drift_pct", 0.7}}}}}}}}}};
+}
+
+TEST(GnssChecks, SharesAndComparisonsPassAndFail) {
+  Checks c;
+  c.gnss.lowspeed_gated_min = 0.95;
+  c.gnss.nlos_rejected_min = 0.8;
+  c.gnss.enu_must_beat = {"spp"};
+  c.gnss.drift_must_beat = {"no_gnss"};
+  const nlohmann::json base = {{"spp", {{"enu", {{"ate_rmse_m", 4.0}}}}}};
+  const auto r = evaluateChecks(c, gnssMetricsJson(0.95, 0.7), base);
+  ASSERT_EQ(r.size(), 4u);
+  EXPECT_EQ(r[0].name, "gnss.lowspeed_gated_share");
+  EXPECT_TRUE(r[0].passed);
+  EXPECT_NE(r[0].detail.find("19 of 20"), std::string::npos) << r[0].detail;
+  EXPECT_EQ(r[1].name, "gnss.nlos_rejected_share");
+  EXPECT_FALSE(r[1].passed);  // 0.7 < 0.8
+  EXPECT_EQ(r[2].name, "gnss.enu_beats.spp");
+  EXPECT_TRUE(r[2].passed);
+  EXPECT_EQ(r[3].name, "gnss.drift_beats.no_gnss");
+  EXPECT_TRUE(r[3].passed);
+  EXPECT_DOUBLE_EQ(r[3].bound.get<double>(), 0.7);
+  auto worse = gnssMetricsJson(0.9, 0.9);
+  worse["gnss"]["enu_drift"]["h_drift_pct"] = 0.8;
+  const auto w = evaluateChecks(c, worse, nlohmann::json::object());
+  EXPECT_FALSE(w[0].passed);  // 0.9 < 0.95
+  EXPECT_TRUE(w[1].passed);
+  EXPECT_FALSE(w[2].passed);  // spp did not run
+  EXPECT_NE(w[2].detail.find("spp"), std::string::npos);
+  EXPECT_FALSE(w[3].passed);  // 0.8 >= 0.7
+}
+
+TEST(GnssChecks, NotMeasurableFailsWithDetail) {
+  Checks c;
+  c.gnss.lowspeed_gated_min = 0.95;
+  c.gnss.nlos_rejected_min = 0.8;
+  c.gnss.drift_must_beat = {"no_gnss"};
+  nlohmann::json m = gnssMetricsJson(0, 0);
+  m["gnss"]["lowspeed_gated_share"] = nullptr;
+  m["gnss"]["nlos_rejected_share"] = nullptr;
+  m["gnss"]["nlos"] = {{"error", "no GNSS truth log"}};
+  m["gnss"]["enu_drift"]["h_drift_pct"] = nullptr;
+  const auto r = evaluateChecks(c, m, nlohmann::json::object());
+  ASSERT_EQ(r.size(), 3u);
+  for (const auto& x : r) EXPECT_FALSE(x.passed) << x.name;
+  EXPECT_NE(r[0].detail.find("not measurable"), std::string::npos) << r[0].detail;
+  EXPECT_NE(r[1].detail.find("no GNSS truth log"), std::string::npos) << r[1].detail;
+  const auto none = evaluateChecks(c, {{"ate_rmse_m", 0.1}}, nlohmann::json::object());  // GNSS off
+  ASSERT_EQ(none.size(), 3u);
+  EXPECT_FALSE(none[0].passed);
+  EXPECT_NE(none[0].detail.find("GNSS off"), std::string::npos) << none[0].detail;
+}
+
+}  // namespace
+}  // namespace gf
