@@ -55,11 +55,20 @@ struct GnssCheck {
                                              // drift (placed by their first pose) must be larger
 };
 
+/// Walking people (#7): the moving-consistency check against the sim's walker masks, per
+/// feature track (scenarios/run/dynamic_eval.hpp); metrics.dynamic.*. < 0: not checked.
+struct DynamicFeaturesCheck {
+  double people_removed_min = -1;  // share of the tracks on walking people removed
+  double static_removed_max = -1;  // share of the static tracks removed
+  bool enabled() const { return people_removed_min >= 0 || static_removed_max >= 0; }
+};
+
 struct Checks {
   AccuracyCheck accuracy;
   InitCheck init;
   BaselineCheck baselines;
   std::vector<DetectionSpec> detections;
+  DynamicFeaturesCheck dynamic_features;
   GnssCheck gnss;
 };
 

@@ -172,6 +172,14 @@ void parseChecks(StrictMap m, Checks& out) {
       out.detections.push_back(spec);
     }
   }
+  if (m.has("dynamic_features")) {  // walking people (#7), scenarios/run/dynamic_eval.hpp
+    StrictMap d = m.child("dynamic_features");
+    d.getInRange("people_removed_min", out.dynamic_features.people_removed_min, 0.0, 1.0);
+    d.getInRange("static_removed_max", out.dynamic_features.static_removed_max, 0.0, 1.0);
+    d.finish();
+    if (!out.dynamic_features.enabled())
+      d.fail(d.node(), "key 'checks.dynamic_features': expected people_removed_min and/or static_removed_max");
+  }
   StrictMap g = m.child("gnss");  // GNSS fusion checks (#8), docs/gnss-checks.md
   g.getInRange("lowspeed_mps", out.gnss.lowspeed_mps, 0.01, 10.0);
   g.getInRange("lowspeed_gated_min", out.gnss.lowspeed_gated_min, 0.0, 1.0);

@@ -1,0 +1,156 @@
+#include "scenarios/run/dynamic_eval.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "estimator/io/dataset_format.hpp"
+
+namespace gf {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr std::size_t kKeepMasks = 48;  // > window + merged frames: older observations graded too
+
+nlohmann::json share(int num, int den) { return den > 0 ? nlohmann::json(double(num) / den) : nlohmann::json(); }
+
+}  // namespace
+
+bool onMask(const cv::Mat& mask, double u, double v, int margin_px) {
+  if (mask.empty() || mask.type() != CV_8UC1 || !std::isfinite(u) || !std::isfinite(v)) return false;
+  const long x = std::lround(u), y = std::lround(v);
+  for (long yy = std::max(0L, y - margin_px); yy <= std::min<long>(mask.rows - 1, y + margin_px); ++yy)
+    for (long xx = std::max(0L, x - margin_px); xx <= std::min<long>(mask.cols - 1, x + margin_px); ++xx)
+      if (mask.at<unsigned char>(static_cast<int>(yy), static_cast<int>(xx)) != 0) return true;
+  return false;
+}
+
+void DynamicFeatureCounter::add(TimeNs frame_t_ns, const std::vector<FeatureVerdict>& verdicts,
+                                const std::map<TimeNs, cv::Mat>& masks) {
+  ++frames_;
+  for (const FeatureVerdict& v : verdicts) {
+    Track& tr = tracks_[v.id];
+    tr.max_obs = std::max(tr.max_obs, v.n_obs);
+    tr.judged = tr.judged || v.judged;
+    tr.removed = tr.removed || v.dynamic;
+    if (v.t_ns == tr.last_t) continue;  // this observation was graded at an earlier frame
+    tr.last_t = v.t_ns;
+    const auto m = masks.find(v.t_ns);
+    if (m == masks.end()) {
+      ++without_mask_;
+      continue;
+    }
+    const bool on = onMask(m->second, v.u, v.v, margin_px_);
+    ++(on ? tr.on : tr.off);
+    if (v.t_ns != frame_t_ns || !v.judged) continue;  // per observation: judged, of this frame
+    ObsCount& c = on ? obs_people_ : obs_static_;
+    ++c.n;
+    c.removed += v.dynamic ? 1 : 0;
+  }
+}
+
+nlohmann::json DynamicFeatureCounter::toJson() const {
+  struct Sums {
+    int tracks = 0, removed = 0, judged = 0, in_solve = 0, dropped_before_solve = 0;
+  } people, stat;
+  for (const auto& [id, t] : tracks_) {
+    if (t.on + t.off == 0) continue;  // never graded (no mask)
+    Sums& s = 2 * t.on > t.on + t.off ? people : stat;
+    ++s.tracks;
+    s.removed += t.removed;
+    s.judged += t.judged;
+    s.in_solve += t.max_obs >= 2;
+    s.dropped_before_solve += !t.removed && t.max_obs < 2;
+  }
+  const auto sums = [](const Sums& s) {
+    return nlohmann::json{{"tracks", s.tracks}, {"removed", s.removed}, {"judged", s.judged},
+                          {"in_solve", s.in_solve}, {"dropped_before_solve", s.dropped_before_solve}};
+  };
+  const auto obs = [](const ObsCount& c) {
+    return nlohmann::json{{"judged", c.n}, {"removed", c.removed}, {"removed_share", share(c.removed, c.n)}};
+  };
+  return {{"unit", "track"}, {"margin_px", margin_px_},
+          {"people_removed_share", share(people.removed, people.in_solve)},
+          {"static_removed_share", share(stat.removed, stat.in_solve)},
+          {"people_removed_of_judged_share", share(people.removed, people.judged)},
+          {"people_removed_any_stage_share", share(people.removed + people.dropped_before_solve, people.tracks)},
+          {"static_removed_any_stage_share", share(stat.removed + stat.dropped_before_solve, stat.tracks)},
+          {"tracks", {{"people", sums(people)}, {"static", sums(stat)}}},
+          {"observations", {{"people", obs(obs_people_)}, {"static", obs(obs_static_)}}},
+          {"frames", frames_}, {"observations_without_mask", without_mask_}};
+}
+
+DynamicEval::DynamicEval(MeasurementSource& source, std::string segment_dir, std::string blocked)
+    : source_(source), segment_dir_(std::move(segment_dir)), blocked_(std::move(blocked)) {
+  live_ = blocked_.empty() && segment_dir_.empty() && source.simulator();
+  if (live_) source.simulator()->enableSegmentation(true);  // before the first next()
+}
+
+void DynamicEval::afterFeed(const Measurement& m, const Estimator& est) {
+  if (!blocked_.empty()) return;
+  if (const auto* f = std::get_if<RgbdFrame>(&m)) {
+    cv::Mat mask;
+    if (live_) source_.simulator()->takeSegment(f->t_ns, mask);
+    else if (!segment_dir_.empty())
+      mask = cv::imread((fs::path(segment_dir_) / dataset::imageName(f->t_ns)).string(), cv::IMREAD_UNCHANGED);
+    if (!mask.empty()) masks_[f->t_ns] = mask;
+    while (masks_.size() > kKeepMasks) masks_.erase(masks_.begin());
+  }
+  if (est.timings().size() == processed_) return;
+  processed_ = est.timings().size();
+  counter_.add(est.timings().back().t_ns, est.lastConsistencyVerdicts(), masks_);
+}
+
+nlohmann::json DynamicEval::finish() const {
+  if (blocked_.empty()) return counter_.toJson();
+  return {{"error", blocked_}, {"people_removed_share", nullptr}, {"static_removed_share", nullptr}};
+}
+
+std::unique_ptr<DynamicEval> makeDynamicEval(const Scenario& s, MeasurementSource& source, bool map_session) {
+  if (!s.checks.dynamic_features.enabled()) return nullptr;
+  std::string seg, blocked;
+  if (source.simulator() && map_session)
+    blocked = "the live walker masks go to the dense-map evaluation (--map or map.enabled): run without it";
+  if (!source.simulator() && !source.labelsPath().empty()) {
+    const fs::path p = fs::path(source.labelsPath()).parent_path() / dataset::kSegmentDir;
+    if (fs::is_directory(p)) seg = p.string();
+  }
+  if (!source.simulator() && seg.empty()) blocked = "no walker masks: a dataset recorded without --segment";
+  return std::make_unique<DynamicEval>(source, seg, blocked);
+}
+
+void dynamicFeatureChecks(const DynamicFeaturesCheck& c, const nlohmann::json& metrics,
+                          std::vector<CheckResult>& out) {
+  const nlohmann::json d = metrics.contains("dynamic") ? metrics.at("dynamic") : nlohmann::json();
+  const auto get = [&](const char* a, const char* b = nullptr, const char* k = nullptr) {
+    nlohmann::json j = d;
+    for (const char* key : {a, b, k}) {
+      if (!key) break;
+      if (!j.is_object() || !j.contains(key)) return nlohmann::json();
+      j = j.at(key);
+    }
+    return j;
+  };
+  const auto bound = [&](const char* metric, const char* group, double b, bool lower) {
+    const nlohmann::json v = get(metric);
+    CheckResult r{std::string("dynamic_features.") + metric, v, b, false, ""};
+    const std::string counts = fmt::format("{} of {} {} tracks that reached the solve removed",
+                                           get("tracks", group, "removed").dump(), get("tracks", group, "in_solve").dump(), group);
+    if (!v.is_number()) {
+      r.detail = "not measured (" + (d.is_object() && d.contains("error") ? d["error"].get<std::string>()
+                                     : d.is_null() ? std::string("no metrics.dynamic") : counts) + ")";
+    } else {
+      r.passed = lower ? v.get<double>() >= b : v.get<double>() <= b;
+      r.detail = fmt::format("{:.3f} {} {:.3f} ({})", v.get<double>(),
+                             lower ? (r.passed ? ">=" : "<") : (r.passed ? "<=" : ">"), b, counts);
+    }
+    out.push_back(r);
+  };
+  if (c.people_removed_min >= 0) bound("people_removed_share", "people", c.people_removed_min, true);
+  if (c.static_removed_max >= 0) bound("static_removed_share", "static", c.static_removed_max, false);
+}
+
+}  // namespace gf
