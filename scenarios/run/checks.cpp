@@ -80,9 +80,11 @@ void gnssChecks(const GnssCheck& c, const nlohmann::json& metrics, const nlohman
     out.push_back(upperBound("gnss.fast_gated_share", at(g, {"fast_gated_share"}), c.fast_gated_max, ""));
   if (c.nlos_rejected_min >= 0)
     out.push_back(lowerBound("gnss.nlos_rejected_share", at(g, {"nlos_rejected_share"}), c.nlos_rejected_min, nlos));
-  for (const auto& b : c.enu_must_beat)
+  for (const auto& b : c.enu_must_beat) {  // an estimator variant's ENU trajectory is "<name>_enu"
+    const std::string key = baselines.contains(b + "_enu") ? b + "_enu" : b;
     out.push_back(lowerThan("gnss.enu_beats." + b, field(metrics, "enu_rmse_m"),
-                            at(baselines, {b.c_str(), "enu", "ate_rmse_m"}), "ENU RMSE [m]", b));
+                            at(baselines, {key.c_str(), "enu", "ate_rmse_m"}), "ENU RMSE [m]", b));
+  }
   for (const auto& b : c.drift_must_beat)
     out.push_back(lowerThan("gnss.drift_beats." + b, at(g, {"enu_drift", "h_drift_pct"}),
                             at(g, {"enu_drift", "baselines", b.c_str(), "h_drift_pct"}),

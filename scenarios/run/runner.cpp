@@ -10,7 +10,6 @@
 #include "estimator/gnss/rinex_nav.hpp"
 #include "estimator/io/strict_yaml.hpp"
 #include "scenarios/core/data_paths.hpp"
-#include "scenarios/run/dynamic_eval.hpp"
 #include "scenarios/run/map_eval.hpp"
 #include "scenarios/run/event_log.hpp"
 #include "scenarios/run/progress.hpp"
@@ -156,7 +155,6 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
     writer = std::make_unique<sim::DatasetWriter>(opts.record_dir, source.calibration());
 
   std::unique_ptr<MapSession> map = makeMapSession(scenario, opts.map, source);  // null when off
-  auto dyn = makeDynamicEval(scenario, source, map != nullptr);  // null without checks.dynamic_features
   RunRecord rec;
   // Long runs: events and ground truth go to disk as they come; only compact data stays.
   EventLog events((fs::path(opts.out_dir) / "events.jsonl").string(), gradedEvents(scenario));
@@ -176,7 +174,6 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
     estimator.feed(m);
     rec.estimator_ms += msSince(t0);
     if (map) map->afterFeed(m, estimator);
-    if (dyn) dyn->afterFeed(m, estimator);
     for (auto& e : estimator.drainEvents()) events.add(std::move(e));
     for (auto& b : baselines) b->feed(m);
     for (auto& v : variants) {
@@ -218,6 +215,10 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
     std::vector<StampedPose> traj;
     for (const auto& [t, T] : est->trajectory()) traj.push_back({toSec(t), T});
     rec.baselines.emplace_back(name, std::move(traj));
+    if (!gnss_setup.nav) continue;  // GNSS: also "<name>_enu", the variant's ENU trajectory (checks.gnss)
+    traj.clear();
+    for (const auto& [t, T] : est->trajectoryEnu(gnss_setup.origin_ecef)) traj.push_back({toSec(t), T});
+    if (!traj.empty()) rec.baselines.emplace_back(name + "_enu", std::move(traj));
   }
   if (writer) finishRecording(scenario, source, *writer, opts.record_dir, label_times, rec.faults);
   // Cheap truth files in the run folder; labels.csv also grades label-truth detections.
@@ -231,7 +232,6 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
 }
 
 void recordDataset(const Scenario& scenario, MeasurementSource& source, const std::string& dir,
-  if (dyn) rec.map_metrics["dynamic"] = dyn->finish();  // -> metrics.dynamic (merged like the map's)
                    bool progress, bool segment) {
   sim::Simulator* sim = source.simulator();
   if (segment && !sim) throw InputError("record --segment: segmentation needs the live simulator");

@@ -98,6 +98,19 @@ TEST(GnssChecks, SharesAndComparisonsPassAndFail) {
   EXPECT_FALSE(w[3].passed);  // 0.8 >= 0.7
 }
 
+TEST(GnssChecks, EnuMustBeatUsesAVariantsEnuTrajectory) {
+  Checks c;
+  c.gnss.enu_must_beat = {"no_lowspeed_gating"};
+  // The variant's own entry holds its local trajectory (ENU meaningless); "<name>_enu" its ENU one.
+  const nlohmann::json base = {{"no_lowspeed_gating", {{"enu", {{"ate_rmse_m", 50.0}}}}},
+                               {"no_lowspeed_gating_enu", {{"enu", {{"ate_rmse_m", 0.7}}}}}};
+  const auto r = evaluateChecks(c, {{"enu_rmse_m", 0.8}}, base);
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].name, "gnss.enu_beats.no_lowspeed_gating");
+  EXPECT_FALSE(r[0].passed);  // 0.8 >= 0.7
+  EXPECT_DOUBLE_EQ(r[0].bound.get<double>(), 0.7);
+}
+
 TEST(GnssChecks, NotMeasurableFailsWithDetail) {
   Checks c;
   c.gnss.lowspeed_gated_min = 0.95;
