@@ -10,6 +10,7 @@
 #include "estimator/gnss/rinex_nav.hpp"
 #include "estimator/io/strict_yaml.hpp"
 #include "scenarios/core/data_paths.hpp"
+#include "scenarios/run/dynamic_eval.hpp"
 #include "scenarios/run/map_eval.hpp"
 #include "scenarios/run/event_log.hpp"
 #include "scenarios/run/progress.hpp"
@@ -155,6 +156,7 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
     writer = std::make_unique<sim::DatasetWriter>(opts.record_dir, source.calibration());
 
   std::unique_ptr<MapSession> map = makeMapSession(scenario, opts.map, source);  // null when off
+  auto dyn = makeDynamicEval(scenario, source, map != nullptr);  // null without checks.dynamic_features
   RunRecord rec;
   // Long runs: events and ground truth go to disk as they come; only compact data stays.
   EventLog events((fs::path(opts.out_dir) / "events.jsonl").string(), gradedEvents(scenario));
@@ -174,6 +176,7 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
     estimator.feed(m);
     rec.estimator_ms += msSince(t0);
     if (map) map->afterFeed(m, estimator);
+    if (dyn) dyn->afterFeed(m, estimator);
     for (auto& e : estimator.drainEvents()) events.add(std::move(e));
     for (auto& b : baselines) b->feed(m);
     for (auto& v : variants) {
@@ -228,6 +231,7 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
   if (!labels.empty()) rec.labels = readFrameLabels(labels);
   rec.estimator_config = toJson(est_opts);
   if (map) rec.map_metrics = map->finish(scenario, rec, opts.out_dir);
+  if (dyn) rec.map_metrics["dynamic"] = dyn->finish();  // -> metrics.dynamic (merged like the map's)
   return writeRunOutputs(scenario, rec, opts);
 }
 
