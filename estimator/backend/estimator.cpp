@@ -295,7 +295,8 @@ void Estimator::afterFeatures(std::unique_ptr<Frame> f, const FrameFeatures& ff,
     const Pose gauge = window_.front().T_w_i();  // the solve must not move the gauge
     solve_ms = optimize();
     const bool hold = opt_.gauge_hold == "always" || (opt_.gauge_hold == "no_landmarks" && last_landmarks_.empty());
-    if (hold && (!gnss_ || !gnss_->initialized())) holdGauge(window_, gauge);
+    if (hold && (!gnss_ || !gnss_->initialized()))
+      holdGauge(window_, gauge, opt_.gauge_hold_prior ? prior_.get() : nullptr);
     removeOutliers();
     std::string why = detectFailure(prev);
     if (why.empty()) why = detectInconsistency();

@@ -9,7 +9,7 @@ namespace {
 
 // One list of members drives both the loader and the JSON dump (they cannot drift apart).
 #define GF_ESTIMATOR_OPTION_MEMBERS(X)                                                      \
-  X(window_size) X(keyframe_parallax_px) X(min_tracked_for_keyframe) X(keyframe_max_interval_s) X(gauge_hold) X(trust_region)         \
+  X(window_size) X(keyframe_parallax_px) X(min_tracked_for_keyframe) X(keyframe_max_interval_s) X(gauge_hold) X(gauge_hold_prior) X(trust_region)         \
   X(linear_solver) X(max_iterations) X(max_solver_time_s) X(num_threads) X(visual_sigma_px)  \
   X(huber) X(outlier_reproj_px) X(min_depth_m) X(max_depth_m) X(depth_noise_k) X(depth_noise_c)               \
   X(max_landmarks) X(min_obs_for_landmark) X(use_wheel) X(use_depth) X(imu_gyro_for_wheel)   \

@@ -34,6 +34,9 @@ struct EstimatorOptions {
   // repeated large_acc_bias resets after vision-free stretches (motion blur 10x: 8, camera
   // dropout 1 s: 4, IMU dropout 5 s: 7) that do not happen with it off: the same un-moved prior.
   std::string gauge_hold = "off";
+  // Move the marginalization prior's linearization point with each hold (marginalizer.hpp
+  // movePrior); false = the hold without it (the measurements above), for ablation.
+  bool gauge_hold_prior = true;
   // --- solver (Ceres) ---
   std::string trust_region = "dogleg";      // "dogleg" | "levenberg_marquardt"
   std::string linear_solver = "DENSE_SCHUR";// "DENSE_SCHUR" | "SPARSE_SCHUR" | "DENSE_QR" ...

@@ -122,17 +122,44 @@ std::shared_ptr<MarginalizationInfo> marginalizeSecondNewest(
   return info;
 }
 
-void holdGauge(Window& w, const Pose& T_w_i0_before) {
+void holdGauge(Window& w, const Pose& T_w_i0_before, MarginalizationInfo* prior) {
   if (w.size() == 0) return;
   const Pose after = w[0].T_w_i();
-  const Eigen::Quaterniond C(Eigen::AngleAxisd(yawOf(T_w_i0_before.q) - yawOf(after.q), Eigen::Vector3d::UnitZ()));
-  Eigen::Vector3d target = T_w_i0_before.p;
-  target.z() = after.p.z();  // z is left to the solve (holding it: office3 0.028 -> 0.052 m)
+  GaugeMove g;
+  g.C = Eigen::AngleAxisd(yawOf(T_w_i0_before.q) - yawOf(after.q), Eigen::Vector3d::UnitZ());
+  g.a = after.p;
+  g.b = T_w_i0_before.p;
+  g.b.z() = after.p.z();  // z is left to the solve (holding it: office3 0.028 -> 0.052 m)
   for (std::size_t k = 0; k < w.size(); ++k) {
     Frame& f = w[k];
     const Pose T = f.T_w_i();
-    f.setPose(Pose((C * T.q).normalized(), C * (T.p - after.p) + target));
-    f.v() = C * f.v();
+    f.setPose(Pose((g.C * T.q).normalized(), g.C * (T.p - g.a) + g.b));
+    f.v() = g.C * f.v();
+  }
+  if (prior && prior->ready()) movePrior(*prior, w, g);
+}
+
+void movePrior(MarginalizationInfo& prior, const Window& w, const GaugeMove& g) {
+  const Eigen::Matrix3d Ct = g.C.toRotationMatrix().transpose();
+  const std::vector<double*> kept = prior.keptBlocks();
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    const Eigen::VectorXd x0 = prior.keptX0()[k];  // copy: moveKeptBlock replaces it
+    Eigen::VectorXd x(x0);
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      if (kept[k] == w[i].pose) {
+        const Eigen::Quaterniond q0(x0[6], x0[3], x0[4], x0[5]);
+        poseToBlock(g.C * (x0.head<3>() - g.a) + g.b, g.C * q0, x.data());
+        Eigen::MatrixXd A = Eigen::MatrixXd::Zero(kPoseTangent, kPoseTangent);
+        A.topLeftCorner<3, 3>() = Ct;
+        A.bottomRightCorner<3, 3>() = Ct;
+        prior.moveKeptBlock(k, x, A);
+      } else if (kept[k] == w[i].sb) {
+        x.head<3>() = g.C * x0.head<3>();
+        Eigen::MatrixXd A = Eigen::MatrixXd::Identity(kSpeedBiasSize, kSpeedBiasSize);
+        A.topLeftCorner<3, 3>() = Ct;
+        prior.moveKeptBlock(k, x, A);
+      }
+    }
   }
 }
 

@@ -182,6 +182,17 @@ void MarginalizationInfo::marginalize() {
 
 std::vector<double*> MarginalizationInfo::keptBlocks() const { return kept_; }
 
+void MarginalizationInfo::moveKeptBlock(std::size_t k, const Eigen::VectorXd& x0, const Eigen::MatrixXd& A) {
+  if (!ready_ || k >= kept_.size()) throw std::invalid_argument("MarginalizationInfo: no kept block k");
+  const int nt = kept_tangent_[k];
+  if (x0.size() != kept_ambient_[k] || A.rows() != nt || A.cols() != nt)
+    throw std::invalid_argument("MarginalizationInfo: moveKeptBlock sizes do not match the block");
+  int off = 0;
+  for (std::size_t i = 0; i < k; ++i) off += kept_tangent_[i];
+  J0_.middleCols(off, nt) = (J0_.middleCols(off, nt) * A).eval();
+  kept_x0_[k] = x0;
+}
+
 }  // namespace gf
 
 // ---------------------------------------------------------------------------------------------

@@ -55,6 +55,11 @@ class MarginalizationInfo {
   const Eigen::VectorXd& linearizedResidual() const { return r0_; }        // n
   int keptTangentDim() const { return static_cast<int>(r0_.size()); }
   int droppedTangentDim() const { return m_; }
+  /// Move kept block k's linearization point to `x0` (ambient) and re-express its Jacobian
+  /// columns in the new tangent coordinates: J0.cols(k) <- J0.cols(k) * A, A (tangent x
+  /// tangent) mapping new to old offsets (dx_old = A dx_new). Used when the states are moved
+  /// rigidly (gauge hold): moving x0 the same way keeps r(x) unchanged. Throws on bad sizes.
+  void moveKeptBlock(std::size_t k, const Eigen::VectorXd& x0, const Eigen::MatrixXd& A);
 
  private:
   struct ResidualBlock {
