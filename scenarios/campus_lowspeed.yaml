@@ -11,10 +11,14 @@ duration: 90
 seed: 14
 gating: false
 gating_reason: >
-  new scenario (#8): quick run (seed 14, 160x120, 45 s) passes with ATE 0.611 m <= 0.63 m, within
-  3 % of the bound (the local estimate at 0.15-0.2 m/s; wheel odometry 0.033 m); GNSS low-speed
-  gating: 22 of 22 epochs with ground-truth speed < 0.3 m/s gated (21 lowspeed, 1 before the
-  init), 0 of 23 faster epochs gated for speed. Full run not measured yet.
+  new scenario (#8): quick run (seed 14, 160x120, 45 s): ATE 0.611 m <= 0.63 m, within 3 % of the
+  bound (the local estimate at 0.15-0.2 m/s; wheel odometry 0.033 m); checks.gnss: 21 of 21
+  epochs with ground-truth speed < 0.3 m/s after the GNSS init gated (1 more before the init, not
+  graded), 0 of 16 faster epochs gated for speed; FAILS "better than without gating": ENU RMSE
+  1.581 m with the gate vs 1.413 m for no_lowspeed_gating over the same 579 poses (the local
+  ATE is the same 0.611 m: the anchor filter never moves the local poses). Full run (seed 14,
+  640x480, 90 s): ATE 0.131 m, 48 of 48 slow epochs gated, 0 of 34 faster ones; ENU RMSE 0.966 m
+  vs 0.883 m without the gate (fails).
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   lookahead_m: 1.0
@@ -31,14 +35,18 @@ sensors:
   gnss: {enabled: true, rate_hz: 1, start_time: "2018-07-29 12:00:00", elevation_mask_deg: 10}
 estimator:
   config: config/estimator.yaml
-  baselines: [wheel_odometry, spp_loose]
+  # no_lowspeed_gating: the same estimator with gnss.use_lowspeed_gate=false; its ENU trajectory
+  # is recorded as baseline no_lowspeed_gating_enu (checks.gnss.enu_must_beat).
+  baselines: [wheel_odometry, spp_loose, no_lowspeed_gating]
   set: {gnss.enable: true, gnss.pr_sigma_m: 0.3, gnss.huber_pr: 1.5}
 checks:
   accuracy: {ate_rmse_max: 0.63, align: se3}
   # Issue #8: no GNSS measurement while the ground-truth horizontal body speed is < 0.3 m/s, on
   # >= 95 % of the GNSS epochs the fusion processed after its initialization (metrics.gnss.lowspeed;
-  # docs/gnss-checks.md).
-  gnss: {lowspeed_gated_min: 0.95}
+  # docs/gnss-checks.md). fast_gated_max: a gate that always fired would pass the first bound.
+  # "Better than without gating": the local ATE cannot differ (GNSS does not move the local poses),
+  # so the ENU RMSE is compared with the no_lowspeed_gating variant's.
+  gnss: {lowspeed_gated_min: 0.95, fast_gated_max: 0.05, enu_must_beat: [no_lowspeed_gating]}
 # --quick (CI): 160x120 camera, first 45 s (the first crawl and stop, and the fast part after).
 quick:
   duration: 45

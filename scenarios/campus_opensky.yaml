@@ -37,7 +37,9 @@ checks:
   # Issue #8: ENU RMSE below SPP's, and horizontal ENU drift lower than without GNSS: the
   # no_gnss local trajectory is placed in ENU by its first pose (truth position + yaw there, a
   # perfect start it could not have alone), both are graded by their horizontal RMSE over the
-  # common span per metre travelled (docs/gnss-checks.md).
+  # common span per metre travelled (docs/gnss-checks.md). Measured full (seed 11): 0.161 %
+  # (0.240 m over 149 m) vs no_gnss 5.83 % (8.71 m: its yaw drifts ~13 deg in the first 20 s,
+  # hidden by the SE3-aligned local ATE); quick: 1.52 % (0.43 m over 28 m) vs 1.65 % (0.46 m).
   gnss: {enu_must_beat: [spp], drift_must_beat: [no_gnss]}
 # --quick (CI): 160x120 camera, first 30 s (34 m of the first side).
 quick:

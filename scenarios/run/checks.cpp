@@ -76,8 +76,10 @@ void gnssChecks(const GnssCheck& c, const nlohmann::json& metrics, const nlohman
                                                         " NLOS satellite-epochs (update ran) rejected";
   if (c.lowspeed_gated_min >= 0)
     out.push_back(lowerBound("gnss.lowspeed_gated_share", at(g, {"lowspeed_gated_share"}), c.lowspeed_gated_min, slow));
-  if (c.fast_gated_max >= 0)
+  if (c.fast_gated_max >= 0) {
     out.push_back(upperBound("gnss.fast_gated_share", at(g, {"fast_gated_share"}), c.fast_gated_max, ""));
+    out.back().detail += "(" + n(ls, "fast_gated") + " of " + n(ls, "fast_epochs") + " faster epochs gated)";
+  }
   if (c.nlos_rejected_min >= 0)
     out.push_back(lowerBound("gnss.nlos_rejected_share", at(g, {"nlos_rejected_share"}), c.nlos_rejected_min, nlos));
   for (const auto& b : c.enu_must_beat) {  // an estimator variant's ENU trajectory is "<name>_enu"

@@ -98,6 +98,18 @@ TEST(GnssChecks, SharesAndComparisonsPassAndFail) {
   EXPECT_FALSE(w[3].passed);  // 0.8 >= 0.7
 }
 
+TEST(GnssChecks, FastGatedShareIsAnUpperBound) {
+  Checks c;
+  c.gnss.fast_gated_max = 0.05;
+  nlohmann::json m = {{"gnss", {{"fast_gated_share", 0.1}, {"lowspeed", {{"fast_gated", 2}, {"fast_epochs", 20}}}}}};
+  const auto r = evaluateChecks(c, m, nlohmann::json::object());
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_FALSE(r[0].passed);
+  EXPECT_NE(r[0].detail.find("2 of 20 faster epochs"), std::string::npos) << r[0].detail;
+  m["gnss"]["fast_gated_share"] = 0.0;
+  EXPECT_TRUE(evaluateChecks(c, m, nlohmann::json::object())[0].passed);
+}
+
 TEST(GnssChecks, EnuMustBeatUsesAVariantsEnuTrajectory) {
   Checks c;
   c.gnss.enu_must_beat = {"no_lowspeed_gating"};
