@@ -1,6 +1,7 @@
 #include <filesystem>
 
 #include "estimator/io/dataset_reader.hpp"
+#include "scenarios/run/map_eval_truth.hpp"
 #include "scenarios/run/source.hpp"
 
 namespace gf {
@@ -24,6 +25,7 @@ class DatasetSource : public MeasurementSource {
   }
   const Calibration& calibration() const override { return reader_.calibration(); }
   std::vector<StampedPose> truth() const override { return truth_; }
+  std::optional<Pose> truthPose(double t) const override { return truthAt(truth_, t); }
   std::vector<sim::FaultEvent> faults() const override { return faults_; }
   double progress() const override { return total_ ? double(delivered_) / double(total_) : 1.0; }
   std::string labelsPath() const override { return labels_; }

@@ -117,7 +117,7 @@ void MapSession::afterFeed(const Measurement& m, const Estimator& est) {
 }
 
 void MapSession::fuseTruth(DenseMap& map, TimeNs t, const RgbdFrame& f) {
-  const std::optional<Pose> T_w_b = truthAt(source_.truth(), toSec(t));
+  const std::optional<Pose> T_w_b = source_.truthPose(toSec(t));  // no copy of the truth
   if (!T_w_b) return;
   const auto id = static_cast<std::uint64_t>(t);
   map.fuseKeyframe(id, f, *T_w_b * calib_.T_b_i * calib_.T_i_c);

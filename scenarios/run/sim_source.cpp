@@ -1,5 +1,9 @@
 #include "scenarios/run/source.hpp"
 
+#include <algorithm>
+
+#include "scenarios/run/map_eval_truth.hpp"
+
 namespace gf {
 namespace {
 
@@ -13,6 +17,15 @@ class SimSource : public MeasurementSource {
     out.reserve(sim_.truth().size());
     for (const auto& s : sim_.truth()) out.push_back({toSec(s.t_ns), s.T_w_b});
     return out;
+  }
+  std::optional<Pose> truthPose(double t) const override {  // the two samples around t
+    const auto& all = sim_.truth();
+    auto it = std::lower_bound(all.begin(), all.end(), toNs(t),
+                               [](const sim::TruthSample& s, TimeNs x) { return s.t_ns < x; });
+    std::vector<StampedPose> near;
+    if (it != all.begin()) near.push_back({toSec(std::prev(it)->t_ns), std::prev(it)->T_w_b});
+    if (it != all.end()) near.push_back({toSec(it->t_ns), it->T_w_b});
+    return truthAt(near, t);
   }
   void takeTruth(std::vector<StampedPose>& out, bool /*at_end*/) override {
     const auto& all = sim_.truth();
@@ -29,6 +42,8 @@ class SimSource : public MeasurementSource {
 };
 
 }  // namespace
+
+std::optional<Pose> MeasurementSource::truthPose(double t) const { return truthAt(truth(), t); }
 
 std::unique_ptr<MeasurementSource> makeSimSource(const sim::SimConfig& cfg) {
   return std::make_unique<SimSource>(cfg);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ class MeasurementSource {
   virtual const Calibration& calibration() const = 0;
   /// Body ground truth (seconds on the scenario clock). Complete once next() returned false.
   virtual std::vector<StampedPose> truth() const = 0;
+  /// Body truth at t (s), interpolated (map_eval_truth.hpp truthAt); none outside or in a gap.
+  /// Without copying the whole truth (the default does: override it).
+  virtual std::optional<Pose> truthPose(double t) const;
   virtual std::vector<sim::FaultEvent> faults() const = 0;
   /// Appends the body-truth samples not handed over yet (time order); at_end: next() has
   /// returned false. The default hands over truth() once, at the end; the live simulator
