@@ -74,6 +74,7 @@ dead_reckoning: true
 camera_lost_periods: 1.5       # no image for this many frame periods -> camera_lost
 camera_gap_reset_s: 10.0       # longer camera gap -> reset and re-initialization, s
 imu_gap_max_s: 0.1             # IMU sample gap above -> imu_lost, frame dropped, reset, s
+tip_over_deg: 45.0             # tilt above (0.5 s) -> tipped_over: no init, position held until upright; 0 off
 
 # corner cases (estimator/monitors)
 # Motion classifier: stationary when >= 2 of {IMU GLRT G < beta, wheel displacement per image

@@ -44,7 +44,8 @@ Estimator::Estimator(const EstimatorOptions& opt, const Calibration& calib)
       cam_(calib.cam),
       tracker_(opt.tracker, cam_),
       fm_(FeatureManagerOptions{opt.min_depth_m, opt.max_depth_m, opt.use_depth, 1.0}),
-      fb_(calib.T_i_o) {
+      fb_(calib.T_i_o, calib.T_b_i.q.conjugate() * Eigen::Vector3d::UnitZ(),
+          TiltOptions{opt.tip_over_deg}) {
   validate(opt_);
   wheel_opt_.use_imu_gyro = opt.imu_gyro_for_wheel;
   wheel_opt_.v_n = opt.wheel_v_n >= 0 ? opt.wheel_v_n : calib.wheel_v_n;
@@ -86,6 +87,7 @@ void Estimator::feed(const Measurement& m) {
 void Estimator::feedImu(const ImuSample& s) {
   if (!imu_buf_.empty() && s.t_ns <= imu_buf_.back().t_ns) return;  // out of order: ignore
   imu_buf_.push_back(s);
+  watchTilt(s);
   processPending();
 }
 

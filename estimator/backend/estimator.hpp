@@ -147,6 +147,7 @@ class Estimator {
   void startDeadReckoning(TimeNs t_now);
   double deadReckoningYawRate(const WheelSample& s) const;
   void fallbackOnWheel(const WheelSample& s);
+  void watchTilt(const ImuSample& s);  // tipped_over / upright (monitors/tilt_monitor.hpp)
 
   EstimatorOptions opt_;
   Calibration calib_;

@@ -121,6 +121,13 @@ double Estimator::deadReckoningYawRate(const WheelSample& s) const {
   return w;
 }
 
+void Estimator::watchTilt(const ImuSample& s) {
+  const int change = fb_.tilt.push(s);
+  if (change == 0) return;
+  emit(s.t_ns, change > 0 ? "tipped_over" : "upright", {{"tilt_deg", fb_.tilt.tiltDeg()}});
+  if (change > 0 && initialized_ && !window_.empty()) reset("tipped_over");
+}
+
 void Estimator::fallbackOnWheel(const WheelSample& s) {
   if (!opt_.dead_reckoning || (!initialized_ && online_.empty() && fb_.propagated.empty())) return;
   const bool imu_out = imu_buf_.empty() || s.t_ns - imu_buf_.back().t_ns > toNs(opt_.imu_gap_max_s);
@@ -136,7 +143,9 @@ void Estimator::fallbackOnWheel(const WheelSample& s) {
     return;
   }
   if (!fb_.dr.active()) startDeadReckoning(s.t_ns);
-  fb_.dr.push(s, deadReckoningYawRate(s));
+  WheelSample held = s;  // tipped over: the wheels turn in the air, the robot stays
+  if (fb_.tilt.tipped()) held.v_mps = held.omega_radps = 0;
+  fb_.dr.push(held, fb_.tilt.tipped() ? 0.0 : deadReckoningYawRate(s));
   const TimeNs t_published = initialized_ && !window_.empty() ? window_.back().t_ns : -1;
   if (s.t_ns > t_published) fb_.propagated[s.t_ns] = fb_.dr.T_w_i() * calib_.T_b_i.inverse();
 }

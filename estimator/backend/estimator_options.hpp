@@ -90,6 +90,8 @@ struct EstimatorOptions {
   double camera_lost_periods = 1.5;    // no image for this many frame periods -> camera_lost
   double camera_gap_reset_s = 10.0;    // camera gap above -> reset, re-initialization, s
   double imu_gap_max_s = 0.1;          // IMU sample gap above -> imu_lost (reset), s
+  double tip_over_deg = 45.0;          // tilt above (0.5 s) -> tipped_over: no init, position
+                                       // held until upright (monitors/tilt_monitor.hpp); 0 off
   // --- corner cases (estimator/monitors) ---
   // Motion classifier / ZUPT: stationary when >= 2 of {IMU GLRT < beta, wheel displacement
   // per image < eta, mean parallax < theta} (see monitors/motion_classifier.hpp for the choice).

@@ -18,7 +18,7 @@ namespace gf {
 Pose Estimator::bodyPose(const Frame& f) const { return f.T_w_i() * calib_.T_b_i.inverse(); }
 
 bool Estimator::tryInitialize() {
-  if (window_.size() < 3) return false;
+  if (window_.size() < 3 || fb_.tilt.tipped()) return false;  // no init on the robot's side
   bool still = false, camera_still = false;
   if (tryStationary(&still, &camera_still)) return true;
   if (still) return false;  // still but not long enough yet: wait for stationary init

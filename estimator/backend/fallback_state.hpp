@@ -5,14 +5,17 @@
 #include <map>
 
 #include "estimator/backend/dead_reckoning.hpp"
+#include "estimator/monitors/tilt_monitor.hpp"
 #include "estimator/types/measurements.hpp"
 #include "estimator/types/pose.hpp"
 
 namespace gf {
 
 struct FallbackState {
-  explicit FallbackState(const Pose& T_i_o) : dr(T_i_o) {}
+  FallbackState(const Pose& T_i_o, const Eigen::Vector3d& up_i, const TiltOptions& t)
+      : dr(T_i_o), tilt(up_i, t) {}
   DeadReckoning dr;
+  TiltMonitor tilt;                   // robot knocked over (tipped_over / upright)
   std::map<TimeNs, Pose> propagated;  // T_w_b published by dead reckoning, by wheel time
   TimeNs last_frame_fed_ns = -1;      // newest image fed (processed or pending)
   double frame_period_s = 0;          // nominal camera period, running estimate, s
