@@ -127,12 +127,19 @@ Scenario loadScenario(const std::string& path, bool quick, const std::vector<std
   if (c.accuracy.ate_rmse_max < 0 && c.accuracy.drift_pct_max < 0 && c.accuracy.rpe_1m_max < 0 &&
       c.accuracy.ate_pct_max < 0 && c.accuracy.enu_rmse_max < 0 &&
       c.init.mode.empty() && c.init.time_max_s < 0 && c.baselines.must_beat.empty() &&
-      c.detections.empty())
+      c.detections.empty() && !c.dynamic_features.enabled() && c.gnss.lowspeed_gated_min < 0 &&
+      c.gnss.fast_gated_max < 0 && c.gnss.nlos_rejected_min < 0 && c.gnss.enu_must_beat.empty() &&
+      c.gnss.drift_must_beat.empty())
     top.fail(root, "key 'checks': expected at least one check (a scenario that cannot fail checks nothing)");
-  for (const auto& name : c.baselines.must_beat)
-    if (std::find(s.baselines.begin(), s.baselines.end(), name) == s.baselines.end())
-      top.fail(root["checks"], "key 'checks.baselines.must_beat': '" + name +
-                                   "' is not listed in estimator.baselines (it would never run)");
+  const std::pair<const char*, const std::vector<std::string>*> compared[] = {
+      {"baselines.must_beat", &c.baselines.must_beat},
+      {"gnss.enu_must_beat", &c.gnss.enu_must_beat},
+      {"gnss.drift_must_beat", &c.gnss.drift_must_beat}};
+  for (const auto& [key, names] : compared)
+    for (const auto& name : *names)
+      if (std::find(s.baselines.begin(), s.baselines.end(), name) == s.baselines.end())
+        top.fail(root["checks"], std::string("key 'checks.") + key + "': '" + name +
+                                     "' is not listed in estimator.baselines (it would never run)");
   s.effective = YAML::Clone(root);
   return s;
 }

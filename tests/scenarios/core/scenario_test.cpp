@@ -138,6 +138,17 @@ TEST_F(ScenarioFile, RejectsUnknownBaselineAndUnrunComparison) {
             std::string::npos);
   const std::string e = error(replaced(kValid, "  init: {mode: visual}", "  baselines: {must_beat: [eskf]}"));
   EXPECT_NE(e.find("'eskf' is not listed"), std::string::npos) << e;
+  const std::string g = error(replaced(kValid, "  init: {mode: visual}", "  gnss: {drift_must_beat: [no_gnss]}"));
+  EXPECT_NE(g.find("checks.gnss.drift_must_beat': 'no_gnss' is not listed"), std::string::npos) << g;
+}
+
+TEST_F(ScenarioFile, AGnssOrPeopleCheckAloneIsACheck) {
+  const std::string none = replaced(replaced(kValid, "  accuracy: {ate_rmse_max: 0.1}\n", ""),
+                                    "  init: {mode: visual}\n", "");
+  const Scenario s = loadScenario(write(replaced(none, "checks:\n", "checks:\n  gnss: {nlos_rejected_min: 0.8}\n")));
+  EXPECT_DOUBLE_EQ(s.checks.gnss.nlos_rejected_min, 0.8);
+  const Scenario d = loadScenario(write(replaced(none, "checks:\n", "checks:\n  dynamic_features: {people_removed_min: 0.8}\n")));
+  EXPECT_TRUE(d.checks.dynamic_features.enabled());
 }
 
 // Found by the scenario_yaml fuzzer: a list or map where a baseline name belongs made yaml-cpp's
@@ -175,6 +186,26 @@ TEST_F(ScenarioFile, YamlSyntaxErrorHasLine) {
 TEST_F(ScenarioFile, BadOverrideIsAnError) {
   EXPECT_NE(error(kValid, false, {"novalue"}).find("key.path=value"), std::string::npos);
   EXPECT_NE(error(kValid, false, {"checks.accuracy.nonsense=1"}).find("checks.accuracy.nonsense"), std::string::npos);
+}
+
+// The shipped catalogue: every scenario file loads, full and quick (a check naming an unrun
+// baseline or an unknown key would otherwise surface only when CI runs that scenario).
+TEST(ScenarioCatalogue, EveryShippedScenarioLoads) {
+  setenv("GF_DATA_DIR", GF_TEST_DATA_DIR, 1);
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(GF_TEST_DATA_DIR) + "/scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    for (bool quick : {false, true}) {
+      try {
+        const Scenario s = loadScenario(e.path().string(), quick);
+        EXPECT_FALSE(s.name.empty()) << e.path();
+      } catch (const std::exception& x) {
+        ADD_FAILURE() << e.path() << (quick ? " (quick)" : "") << ": " << x.what();
+      }
+    }
+    ++n;
+  }
+  EXPECT_GE(n, 15);
 }
 
 }  // namespace
