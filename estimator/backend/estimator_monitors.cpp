@@ -174,6 +174,9 @@ void Estimator::rejectDynamic(const FrameFeatures& ff) {
     co.err3d_m = opt_.dynamic_err3d_m;
     co.min_depth_m = opt_.min_depth_m;
     co.max_depth_m = opt_.max_depth_m;
+    // Judge every landmark that can enter the solve (#7: with 3, the 2-observation landmarks
+    // on walkers went into the solve unjudged; hall1 quick: 2.8 % -> 61 % of them removed).
+    co.min_obs = opt_.min_obs_for_landmark;
     r = checkConsistency(fm_, window_.cameraPoses(calib_.T_i_c), co);
   }
   std::unordered_map<FrameId, TimeNs> frame_t;  // for the verdicts (evaluation only)
