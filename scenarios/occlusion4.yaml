@@ -6,9 +6,9 @@ description: >
 world: office
 duration: 60
 seed: 4
-gating: false
+gating: true
 gating_reason: >
-  quick run (seed 4, commit a5db0d1, gauge_hold off by default): wheel_dynamic init at 0.4 s, visual factors rejoin at 8.067 s (one frame, 0.067 s after the occlusion), ATE 0.243 m > 0.15 m (was 0.182: a vision-free window drifts ~1 deg/frame in its yaw gauge; a keyframe every 0.5 s is in, gauge_hold=no_landmarks gives 0.096 m but is off by default because it causes large_acc_bias resets on the fault-survival loop), the ESKF gives 0.022 m. gauge_hold=always gives 0.018 m (beats it) but costs office3 0.028 -> 0.046 m: the marginalization prior's linearization point is not moved with the window.
+  quick run (seed 4, gauge_hold always + gauge_hold_prior, the default since #7's prior move e76a601): wheel_dynamic init at 0.4 s, ATE 0.0208 m <= 0.15 m, beats the ESKF (0.0219 m): passes. gauge_hold off: 0.243 m (a vision-free window drifts ~1 deg/frame in its yaw gauge); the hold without moving the marginalization prior: always 0.018 m but office3 0.028 -> 0.046 m.
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   waypoints:

@@ -7,9 +7,9 @@ description: >
 world: office
 duration: 30
 seed: 11
-gating: false
+gating: true
 gating_reason: >
-  quick run (seed 11, commit eb7271a): stationary init at 0.6 s (<= 1.0 s), stationary recall 0.939, ATE 0.011 m > 0.01 m. The jump while parked is gauge drift of the window after the first parked keyframe is marginalized: gauge_hold=always gives 0.0037 m (passes) but costs office3 0.028 -> 0.046 m (the prior's linearization point is not moved with the hold).
+  quick run (seed 11, gauge_hold always + gauge_hold_prior, the default since #7's prior move e76a601): stationary init at 0.6 s (<= 1.0 s), stationary recall 0.939, ATE 0.0020 m <= 0.01 m: passes. gauge_hold off: 0.011 m (gauge drift of the window after the first parked keyframe is marginalized).
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   commands:                    # lifted at t = 0; the wheels start spinning at 1.5 s

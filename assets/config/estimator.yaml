@@ -6,6 +6,8 @@
 window_size: 10                # keyframes kept between solves
 keyframe_parallax_px: 10.0     # mean parallax for a keyframe, px at focal 600
 min_tracked_for_keyframe: 20   # fewer tracked features -> keyframe
+gauge_hold: always             # hold frame 0's x, y, yaw after each solve: off | no_landmarks | always
+gauge_hold_prior: true         # move the marginalization prior with the hold (false: ablation only)
 
 # solver
 trust_region: dogleg

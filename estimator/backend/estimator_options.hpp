@@ -27,15 +27,17 @@ struct EstimatorOptions {
   double keyframe_max_interval_s = 0.5;
   // Gauge hold after each solve (backend/marginalizer.hpp holdGauge; never with GNSS
   // initialized): "off" | "no_landmarks" (solves without visual landmarks) | "always".
-  // Measured (quick): no_landmarks: occlusion4 ATE 0.182 -> 0.096 m (office3 0.028 kept);
-  // always: occlusion4 0.018 m, static1 0.011 -> 0.0037 m, but office3 0.028 -> 0.046 m (the
-  // linearized prior is not moved with the window: it fights the hold when vision is strong).
-  // Default off: with no_landmarks the fault-survival office loop (docs/fault-survival.md) got
-  // repeated large_acc_bias resets after vision-free stretches (motion blur 10x: 8, camera
-  // dropout 1 s: 4, IMU dropout 5 s: 7) that do not happen with it off: the same un-moved prior.
-  std::string gauge_hold = "off";
+  // The window's world x, y and yaw are unobservable without GNSS; the linearized prior lets
+  // the solver drift along that null space (occlusion4, IMU + wheel only: ~1 deg per frame).
+  // Quick ATE, off -> always (gauge_hold_prior true; commit e76a601): office3 0.028 -> 0.019,
+  // occlusion4 0.243 -> 0.021, static1 0.011 -> 0.0020, rotation3 0.011 -> 0.0049, anomaly
+  // 0.046 -> 0.016, static 0.0075 -> 0.0032, slope1 0.151 -> 0.028, motionblur3 0.015 -> 0.020 m;
+  // fault-survival office loop: same resets as off, lower ATE (docs/fault-survival.md).
+  std::string gauge_hold = "always";
   // Move the marginalization prior's linearization point with each hold (marginalizer.hpp
-  // movePrior); false = the hold without it (the measurements above), for ablation.
+  // movePrior). false = the hold without it, for ablation: the prior then pulls the held window
+  // back (always: office3 0.028 -> 0.046 m; no_landmarks: large_acc_bias resets on the
+  // fault-survival loop after vision-free stretches).
   bool gauge_hold_prior = true;
   // --- solver (Ceres) ---
   std::string trust_region = "dogleg";      // "dogleg" | "levenberg_marquardt"
