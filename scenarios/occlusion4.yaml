@@ -8,7 +8,7 @@ duration: 60
 seed: 4
 gating: true
 gating_reason: >
-  quick run (seed 4, gauge_hold always + gauge_hold_prior, the default since #7's prior move e76a601): wheel_dynamic init at 0.4 s, ATE 0.0208 m <= 0.15 m, beats the ESKF (0.0219 m): passes. gauge_hold off: 0.243 m (a vision-free window drifts ~1 deg/frame in its yaw gauge); the hold without moving the marginalization prior: always 0.018 m but office3 0.028 -> 0.046 m.
+  quick run (seed 4, gauge_hold always + gauge_hold_prior, the default since #7's prior move e76a601): wheel_dynamic init at 0.4 s, ATE 0.0208 m <= 0.15 m, beats the ESKF (0.0219 m): passes. Full run (60 s): ATE 0.024 m, ESKF 0.130 m: passes, gating. gauge_hold off: 0.243 m (a vision-free window drifts ~1 deg/frame in its yaw gauge); the hold without moving the marginalization prior: always 0.018 m but office3 0.028 -> 0.046 m.
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   waypoints:

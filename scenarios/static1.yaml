@@ -9,7 +9,7 @@ duration: 30
 seed: 11
 gating: true
 gating_reason: >
-  quick run (seed 11, gauge_hold always + gauge_hold_prior, the default since #7's prior move e76a601): stationary init at 0.6 s (<= 1.0 s), stationary recall 0.939, ATE 0.0020 m <= 0.01 m: passes. gauge_hold off: 0.011 m (gauge drift of the window after the first parked keyframe is marginalized).
+  quick run (seed 11, gauge_hold always + gauge_hold_prior, the default since #7's prior move e76a601): stationary init at 0.6 s (<= 1.0 s), stationary recall 0.939, ATE 0.0020 m <= 0.01 m: passes. Full run (30 s): stationary init at 0.667 s, recall 0.978, ATE 0.0036 m: passes, gating. gauge_hold off: 0.011 m (gauge drift of the window after the first parked keyframe is marginalized).
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   commands:                    # lifted at t = 0; the wheels start spinning at 1.5 s
