@@ -10,6 +10,9 @@ TiltMonitor::TiltMonitor(const Eigen::Vector3d& up_i, TiltOptions opt)
 
 int TiltMonitor::push(const ImuSample& s) {
   if (opt_.max_deg <= 0 || !s.acc.allFinite()) return 0;
+  // Only quasi-static samples tell where up is: impacts, the tumble itself and free fall
+  // (|f| far from g) would drag the low-pass for a second after them.
+  if (std::abs(s.acc.norm() - opt_.gravity) > opt_.static_band * opt_.gravity) return 0;
   if (last_ns_ < 0) {
     acc_lp_ = s.acc;
   } else {
@@ -19,7 +22,7 @@ int TiltMonitor::push(const ImuSample& s) {
   }
   last_ns_ = s.t_ns;
   const double n = acc_lp_.norm();
-  if (n < 1e-6) return 0;  // free fall: no up direction to judge
+  if (n < 1e-6) return 0;
   tilt_deg_ = std::acos(std::clamp(acc_lp_.dot(up_i_) / n, -1.0, 1.0)) * 180.0 / M_PI;
   const bool vote = tipped_ ? tilt_deg_ < opt_.max_deg - opt_.hysteresis_deg : tilt_deg_ > opt_.max_deg;
   if (!vote) {

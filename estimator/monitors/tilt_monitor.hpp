@@ -17,6 +17,8 @@ struct TiltOptions {
   double hysteresis_deg = 10;  // upright again below max_deg - hysteresis_deg (for hold_s)
   double hold_s = 0.5;         // the tilt must last this long, s
   double tau_s = 0.2;          // time constant of the accelerometer low-pass, s
+  double gravity = 9.81;       // m/s^2
+  double static_band = 0.5;    // samples with | |f| - g | above this share of g are skipped
 };
 
 class TiltMonitor {

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "scenarios/run/dynamic_eval.hpp"
+
 namespace gf {
 namespace {
 
@@ -154,6 +156,7 @@ std::vector<CheckResult> evaluateChecks(const Checks& checks, const nlohmann::js
     out.push_back(r);
   }
   gnssChecks(checks.gnss, metrics, baselines, out);
+  dynamicFeatureChecks(checks.dynamic_features, metrics, out);
   return out;
 }
 

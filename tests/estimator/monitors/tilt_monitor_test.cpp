@@ -51,6 +51,24 @@ TEST(TiltMonitor, LyingOnItsSideIsReportedOnceAndUprightAgainWithHysteresis) {
   EXPECT_FALSE(m.tipped());
 }
 
+// Regression: a first sample with a 500 m/s^2 spike (a synthetic start from rest at speed)
+// seeded the low-pass and read as 76 deg of tilt for 0.8 s: a false tipped_over and reset.
+TEST(TiltMonitor, ImpactsAndTumblingSamplesDoNotCount) {
+  std::mt19937_64 rng(4);
+  TiltMonitor m(Eigen::Vector3d::UnitZ(), TiltOptions{});
+  ImuSample spike = restingAt(0, 0, rng);
+  spike.acc.x() = 500;
+  EXPECT_EQ(m.push(spike), 0);
+  EXPECT_EQ(run(m, 0.005, 2, 0, rng).first, 0);
+  EXPECT_LT(m.tiltDeg(), 5.0);
+  for (double t = 2; t < 3; t += 0.005) {  // tumbling: 3 g sideways for a second
+    ImuSample s = restingAt(t, 0, rng);
+    s.acc.y() = 30;
+    EXPECT_EQ(m.push(s), 0);
+  }
+  EXPECT_FALSE(m.tipped());
+}
+
 TEST(TiltMonitor, UsesTheMountingAndCanBeSwitchedOff) {
   std::mt19937_64 rng(3);
   // IMU mounted on its side: body up = IMU y. Level robot = 90 deg in IMU coordinates.
