@@ -7,9 +7,9 @@ description: >
 world: rough
 duration: 50
 seed: 13
-gating: false
-gating_reason: >
-  quick run (seed 13): ATE 0.071-0.082 m (two estimator builds) meets the paper's 0.11 m, but wheel odometry (0.042 m) beats the estimator on the straight bumpy road: the sphere wheels roll over the sim's ridges without slip, so the bumps disturb the wheels less than the IMU/camera (roll/pitch rate rms 0.26 rad/s).
+# Gating since 26c9db4 (gauge_hold always, ed1469d): quick run (seed 13) ATE 0.0399 m <= 0.11 m
+# and below wheel odometry (0.0418 m, a 5 % margin; it was 0.071-0.082 m with the hold off).
+gating: true
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   waypoints:

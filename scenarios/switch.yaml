@@ -10,15 +10,10 @@ description: >
 world: campus
 duration: 115
 seed: 13
-gating: false
-gating_reason: >
-  quick run (seed 13, 160x120, 45 s): ATE 1.49 m > 1.32 m, worse than wheel odometry (0.064 m)
-  and the loosely coupled SPP fusion (1.16 m). With ~10 tracked features outdoors the local
-  estimate's yaw drifts (5 deg over the first 24 m) and turns ~35 deg off near the hall door;
-  The GNSS fusion corrects the ENU trajectory, not the local one. Full run (seed 13): local ATE
-  0.384 m, ENU RMSE 0.512 m (spp_loose 2.09 m ENU, 1.09 m aligned); gnss_degraded 3.9 s after
-  crossing the door line (satellites stay in view through the open door until 2.4 s after it),
-  gnss_recovered 2.8 s after leaving.
+# Gating since 26c9db4 (gauge_hold always, ed1469d): quick run (seed 13, 160x120, 45 s) ATE
+# 0.137 m <= 1.32 m (was 1.49 m with the gauge hold off: the vision-poor outdoor stretch let the
+# window's yaw drift 35 deg near the door).
+gating: true
 robot: {x: 40, y: 0, yaw_deg: 0}
 route:
   lookahead_m: 1.0
