@@ -23,9 +23,10 @@ checks:
   baselines: {must_beat: [wheel_odometry, no_consistency_check]}
   # Walking people (#7): consistency-check verdicts vs the sim's walker masks, per feature track
   # that reached the solve (scenarios/run/dynamic_eval.hpp, docs/dynamic-features.md). Quick run
-  # (seed 7, commit 583221d): people 182 of 297 tracks removed (0.61, of judged 0.79; with any
-  # front-end stage 0.91), static 45 of 1155 (0.039); ATE 0.0362 m vs 0.0347 m with the check off.
-  # Not met yet (people < 0.8; the ATE is not better): reported, the bounds are the issue's.
+  # (seed 7, not-initialised landmarks judged from their depth, dynamic_reproj_px 6): people 204
+  # of 305 tracks removed (0.67, of judged 0.85; with any front-end stage 0.92), static 54 of
+  # 1180 (0.046); ATE 0.0297 m vs 0.0347 m with the check off. 66 walker tracks are never judged.
+  # Not met yet (people < 0.8): reported, the bounds are the issue's.
   dynamic_features: {people_removed_min: 0.8, static_removed_max: 0.1}
 quick:
   duration: 25

@@ -177,6 +177,9 @@ void Estimator::rejectDynamic(const FrameFeatures& ff) {
     // Judge every landmark that can enter the solve (#7: with 3, the 2-observation landmarks
     // on walkers went into the solve unjudged; hall1 quick: 2.8 % -> 61 % of them removed).
     co.min_obs = opt_.min_obs_for_landmark;
+    // Landmarks not initialised yet are judged from an RGB-D reading (#7, hall1 quick: people
+    // 0.61 -> 0.64 with reproj 10 px; with 6 px 0.67, static 0.039 -> 0.046).
+    co.judge_uninitialised = true;
     r = checkConsistency(fm_, window_.cameraPoses(calib_.T_i_c), co);
   }
   std::unordered_map<FrameId, TimeNs> frame_t;  // for the verdicts (evaluation only)

@@ -6,6 +6,9 @@
 //   reproj_px * fx / 600 pixels of this camera), or
 //   mean 3-D distance between the landmark and its RGB-D back-projections > err3d_m
 //   -> dynamic: removed before the optimization.
+// A landmark not initialised yet (no anchor depth, triangulation failed) is judged with the
+// back-projection of its first RGB-D reading as the point (#7: such walker tracks reached the
+// solve unjudged).
 #pragma once
 
 #include <vector>
@@ -18,6 +21,7 @@ struct ConsistencyOptions {
   double reproj_px = 10.0;  // mean reprojection residual, px at focal 600
   double err3d_m = 2.0;     // mean 3-D error of the depth back-projections, m
   double min_depth_m = 0.1, max_depth_m = 10.0;  // depth readings used for the 3-D test, m
+  bool judge_uninitialised = false;  // judge not-initialised landmarks from an RGB-D reading
   int min_obs = 3;          // landmarks with fewer observations (anchor included) are not judged
 };
 
