@@ -144,7 +144,7 @@ void MarginalizationInfo::schurAndFactor(const Eigen::MatrixXd& H, const Eigen::
   if (m_ > 0) {
     const Eigen::MatrixXd Hmm = 0.5 * (H.topLeftCorner(m_, m_) + H.topLeftCorner(m_, m_).transpose());
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Hmm);
-    const Eigen::VectorXd ev = es.eigenvalues();
+    const Eigen::VectorXd& ev = es.eigenvalues();
     const Eigen::VectorXd inv = (ev.array() > kEigEps).select(ev.array().inverse(), 0.0);
     const Eigen::MatrixXd Hmm_inv = es.eigenvectors() * inv.asDiagonal() * es.eigenvectors().transpose();
     const Eigen::MatrixXd Hrm = H.bottomLeftCorner(n_, m_);
@@ -152,7 +152,7 @@ void MarginalizationInfo::schurAndFactor(const Eigen::MatrixXd& H, const Eigen::
     gs -= Hrm * Hmm_inv * g.head(m_);
   }
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (Hs + Hs.transpose()));
-  const Eigen::VectorXd ev = es.eigenvalues();
+  const Eigen::VectorXd& ev = es.eigenvalues();
   const Eigen::VectorXd s = (ev.array() > kEigEps).select(ev.array().sqrt(), 0.0);
   const Eigen::VectorXd s_inv = (ev.array() > kEigEps).select(ev.array().sqrt().inverse(), 0.0);
   J0_ = s.asDiagonal() * es.eigenvectors().transpose();
@@ -208,7 +208,7 @@ MarginalizationFactor::MarginalizationFactor(std::shared_ptr<const Marginalizati
   set_num_residuals(info_->keptTangentDim());
 }
 
-MarginalizationFactor::MarginalizationFactor(std::shared_ptr<const MarginalizationInfo> info)
+MarginalizationFactor::MarginalizationFactor(const std::shared_ptr<const MarginalizationInfo>& info)
     : MarginalizationFactor(info, info ? info->keptBlocks() : std::vector<double*>{}) {}
 
 // D(x) = d (Plus(x, e) [-] x0) / d e at e = 0, by central differences through the manifold.

@@ -102,7 +102,7 @@ class MarginalizationFactor : public ceres::CostFunction {
   /// blocks: the current addresses of the kept blocks, same order as info->keptBlocks().
   MarginalizationFactor(std::shared_ptr<const MarginalizationInfo> info, std::vector<double*> blocks);
   /// Same addresses as at marginalization time.
-  explicit MarginalizationFactor(std::shared_ptr<const MarginalizationInfo> info);
+  explicit MarginalizationFactor(const std::shared_ptr<const MarginalizationInfo>& info);
 
   const std::vector<double*>& blocks() const { return blocks_; }
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override;
