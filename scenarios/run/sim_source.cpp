@@ -15,7 +15,7 @@ class SimSource : public MeasurementSource {
   std::vector<StampedPose> truth() const override {
     std::vector<StampedPose> out;
     out.reserve(sim_.truth().size());
-    for (const auto& s : sim_.truth()) out.push_back({toSec(s.t_ns), s.T_w_b});
+    for (const auto& s : sim_.truth()) out.push_back(toStamped(s));
     return out;
   }
   std::optional<Pose> truthPose(double t) const override {  // the two samples around t
@@ -23,13 +23,13 @@ class SimSource : public MeasurementSource {
     auto it = std::lower_bound(all.begin(), all.end(), toNs(t),
                                [](const sim::TruthSample& s, TimeNs x) { return s.t_ns < x; });
     std::vector<StampedPose> near;
-    if (it != all.begin()) near.push_back({toSec(std::prev(it)->t_ns), std::prev(it)->T_w_b});
-    if (it != all.end()) near.push_back({toSec(it->t_ns), it->T_w_b});
+    if (it != all.begin()) near.push_back(toStamped(*std::prev(it)));
+    if (it != all.end()) near.push_back(toStamped(*it));
     return truthAt(near, t);
   }
   void takeTruth(std::vector<StampedPose>& out, bool /*at_end*/) override {
     const auto& all = sim_.truth();
-    for (; taken_ < all.size(); ++taken_) out.push_back({toSec(all[taken_].t_ns), all[taken_].T_w_b});
+    for (; taken_ < all.size(); ++taken_) out.push_back(toStamped(all[taken_]));
   }
   std::vector<sim::FaultEvent> faults() const override { return sim_.faultTimeline(); }
   double progress() const override { return duration_s_ > 0 ? sim_.time() / duration_s_ : 1.0; }

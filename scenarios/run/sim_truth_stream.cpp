@@ -2,6 +2,8 @@
 
 #include <filesystem>
 
+#include "scenarios/run/source.hpp"
+
 namespace gf {
 namespace fs = std::filesystem;
 
@@ -22,7 +24,7 @@ void SimTruthSink::pull(sim::Simulator& sim, TruthStream& truth) {
   poses_.clear();
   for (const sim::TruthSample& s : body_) {
     frames_.add(s);
-    poses_.push_back({toSec(s.t_ns), s.T_w_b});
+    poses_.push_back(toStamped(s));
   }
   labels_.addTruth(body_);
   labels_.addWheelTruth(wheel_);

@@ -46,6 +46,9 @@ class MeasurementSource {
   bool truth_taken_ = false;
 };
 
+/// A simulator truth sample as a stamped body pose (seconds on the scenario clock).
+inline StampedPose toStamped(const sim::TruthSample& s) { return {toSec(s.t_ns), s.T_w_b}; }
+
 std::unique_ptr<MeasurementSource> makeSimSource(const sim::SimConfig& cfg);
 std::unique_ptr<MeasurementSource> makeDatasetSource(const std::string& dir);
 
