@@ -251,6 +251,7 @@ void Estimator::processOne(Pending& p) {
 void Estimator::afterFeatures(std::unique_ptr<Frame> f, const FrameFeatures& ff,
                               double frontend_ms, TimeNs) {
   predict(*f);
+  verdicts_.clear();  // this frame's, if its check runs
   if (init_start_ns_ < 0) init_start_ns_ = f->t_ns;
   noteImage(ff);
   f->n_features = static_cast<int>(ff.features.size());

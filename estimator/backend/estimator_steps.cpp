@@ -144,6 +144,8 @@ void Estimator::alignWorld() {
 double Estimator::optimize() {
   const auto t0 = std::chrono::steady_clock::now();
   last_landmarks_ = selectLandmarks(fm_, opt_.max_landmarks, opt_.min_obs_for_landmark);
+  for (FeatureVerdict& v : verdicts_)  // sorted ids: which judged landmarks enter this solve
+    v.in_solve = v.in_solve || std::binary_search(last_landmarks_.begin(), last_landmarks_.end(), v.id);
   ceres::Problem problem;
   buildProblem(problem, ctx_, window_, fm_, last_landmarks_, prior_);
   build_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

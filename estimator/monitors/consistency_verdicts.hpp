@@ -19,6 +19,7 @@ struct FeatureVerdict {
   int n_obs = 0;         // window observations of the landmark when the check ran (anchor incl.)
   bool judged = false;   // the check judged it (initialised, enough observations)
   bool dynamic = false;  // judged dynamic: removed before the solve
+  bool in_solve = false; // entered the frame's solve (set by the estimator after it)
 };
 
 /// One verdict per landmark that has an observation in frame `newest` or that the check judged

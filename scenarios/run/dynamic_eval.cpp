@@ -36,6 +36,7 @@ void DynamicFeatureCounter::add(TimeNs frame_t_ns, const std::vector<FeatureVerd
     tr.max_obs = std::max(tr.max_obs, v.n_obs);
     tr.judged = tr.judged || v.judged;
     tr.removed = tr.removed || v.dynamic;
+    tr.in_solve = tr.in_solve || v.in_solve;
     if (v.t_ns == tr.last_t) continue;  // this observation was graded at an earlier frame
     tr.last_t = v.t_ns;
     const auto m = masks.find(v.t_ns);
@@ -45,6 +46,7 @@ void DynamicFeatureCounter::add(TimeNs frame_t_ns, const std::vector<FeatureVerd
     }
     const bool on = onMask(m->second, v.u, v.v, margin_px_);
     ++(on ? tr.on : tr.off);
+    if (!on && onMask(m->second, v.u, v.v, band_px_)) ++tr.near;
     if (v.t_ns != frame_t_ns || !v.judged) continue;  // per observation: judged, of this frame
     ObsCount& c = on ? obs_people_ : obs_static_;
     ++c.n;
@@ -55,15 +57,16 @@ void DynamicFeatureCounter::add(TimeNs frame_t_ns, const std::vector<FeatureVerd
 nlohmann::json DynamicFeatureCounter::toJson() const {
   struct Sums {
     int tracks = 0, removed = 0, judged = 0, in_solve = 0, dropped_before_solve = 0;
-  } people, stat;
+  } people, stat, boundary;
   for (const auto& [id, t] : tracks_) {
     if (t.on + t.off == 0) continue;  // never graded (no mask)
-    Sums& s = 2 * t.on > t.on + t.off ? people : stat;
+    Sums& s = 2 * t.on > t.on + t.off ? people : (t.on + t.near > 0 ? boundary : stat);
     ++s.tracks;
     s.removed += t.removed;
     s.judged += t.judged;
-    s.in_solve += t.max_obs >= 2;
-    s.dropped_before_solve += !t.removed && t.max_obs < 2;
+    // Reached the solve: entered one, or would have but the check removed it first.
+    s.in_solve += t.in_solve || t.removed;
+    s.dropped_before_solve += !t.removed && !t.in_solve;
   }
   const auto sums = [](const Sums& s) {
     return nlohmann::json{{"tracks", s.tracks}, {"removed", s.removed}, {"judged", s.judged},
@@ -72,13 +75,14 @@ nlohmann::json DynamicFeatureCounter::toJson() const {
   const auto obs = [](const ObsCount& c) {
     return nlohmann::json{{"judged", c.n}, {"removed", c.removed}, {"removed_share", share(c.removed, c.n)}};
   };
-  return {{"unit", "track"}, {"margin_px", margin_px_},
+  return {{"unit", "track"}, {"margin_px", margin_px_}, {"band_px", band_px_},
           {"people_removed_share", share(people.removed, people.in_solve)},
           {"static_removed_share", share(stat.removed, stat.in_solve)},
           {"people_removed_of_judged_share", share(people.removed, people.judged)},
           {"people_removed_any_stage_share", share(people.removed + people.dropped_before_solve, people.tracks)},
           {"static_removed_any_stage_share", share(stat.removed + stat.dropped_before_solve, stat.tracks)},
-          {"tracks", {{"people", sums(people)}, {"static", sums(stat)}}},
+          {"boundary_removed_share", share(boundary.removed, boundary.in_solve)},
+          {"tracks", {{"people", sums(people)}, {"static", sums(stat)}, {"boundary", sums(boundary)}}},
           {"observations", {{"people", obs(obs_people_)}, {"static", obs(obs_static_)}}},
           {"frames", frames_}, {"observations_without_mask", without_mask_}};
 }

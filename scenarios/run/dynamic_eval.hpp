@@ -9,16 +9,18 @@
 // takes the sub-pixel KLT position and corners on a walker's silhouette (which move with it).
 //
 // Counted per feature track (landmark id), the primary figure: a track is "on people" when a
-// strict majority of its distinct evaluated observations are on the mask, "removed" when the
-// check removed it at any frame. Per track because a track is what the solve sees and removal
+// strict majority of its distinct evaluated observations are on the mask; "boundary" when not,
+// but one of them is on or within band_px (default 10, the KLT half-window) of the mask (its
+// patch holds a walker's silhouette, which it may follow); "static" otherwise. "Removed" when
+// the check removed it at any frame. Per track because a track is what the solve sees and removal
 // is once per track: per observation, a static track that lives 30 frames counts 30 times and
 // a person track removed at its first judgement once. Per observation figures (each judged
 // observation of the frame just processed, counted once) are reported too.
-// people_removed_share / static_removed_share = removed / tracks that reached the back-end
-// (seen with >= 2 window observations at a check: they could enter the solve). Tracks that the
-// front-end dropped earlier (flow-back, RANSAC, KLT loss: never 2 observations) never reach the
-// check; *_any_stage_share = (removed + dropped_before_solve) / all graded tracks. Also per
-// track: whether the check ever judged it.
+// people_removed_share / static_removed_share / boundary_removed_share = removed / tracks that
+// reached the solve (FeatureVerdict::in_solve at some frame, or removed by the check before it).
+// Tracks that never did (front-end drops: flow-back, RANSAC, KLT loss; landmarks never
+// initialised) are dropped_before_solve; *_any_stage_share = (removed + dropped_before_solve) /
+// all graded tracks. Also per track: whether the check ever judged it.
 #pragma once
 
 #include <map>
@@ -43,7 +45,7 @@ bool onMask(const cv::Mat& mask, double u, double v, int margin_px);
 /// Counting of verdicts against masks (no I/O).
 class DynamicFeatureCounter {
  public:
-  explicit DynamicFeatureCounter(int margin_px = 1) : margin_px_(margin_px) {}
+  explicit DynamicFeatureCounter(int margin_px = 1, int band_px = 10) : margin_px_(margin_px), band_px_(band_px) {}
   /// Verdicts of the frame at frame_t_ns (ns); `masks` by image time (observations of images
   /// without a mask are counted as such and not graded).
   void add(TimeNs frame_t_ns, const std::vector<FeatureVerdict>& verdicts, const std::map<TimeNs, cv::Mat>& masks);
@@ -56,14 +58,16 @@ class DynamicFeatureCounter {
  private:
   struct Track {
     int on = 0, off = 0;       // distinct evaluated observations on / off the mask
+    int near = 0;              // of the off ones: within band_px of the mask
     TimeNs last_t = -1;        // newest counted observation (verdicts repeat across frames)
     int max_obs = 0;           // most window observations seen
+    bool in_solve = false;     // entered a solve (initialised, enough observations)
     bool judged = false, removed = false;
   };
   struct ObsCount {
     int n = 0, removed = 0;
   };
-  int margin_px_;
+  int margin_px_, band_px_;
   std::map<int, Track> tracks_;
   ObsCount obs_people_, obs_static_;
   std::size_t frames_ = 0, without_mask_ = 0;

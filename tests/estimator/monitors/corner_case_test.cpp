@@ -191,5 +191,27 @@ TEST(CornerCases, ConsistencyCheckRejectsMovingFeatures) {
     EXPECT_TRUE(f.back().data.contains(k)) << k;
 }
 
+TEST(CornerCases, VerdictsSayWhichLandmarksEnteredTheSolve) {
+  test::SceneOptions so;
+  so.duration_s = 4.0;
+  so.n_dynamic = 80;
+  so.dynamic_speed_mps = 0.5;
+  test::Scene scene(so);
+  Estimator est(testOptions(), scene.calib());
+  int in_solve = 0, removed = 0, frames = 0;
+  scene.run(est, [&](double) {
+    ++frames;
+    for (const FeatureVerdict& v : est.lastConsistencyVerdicts()) {
+      EXPECT_FALSE(v.dynamic && v.in_solve) << "landmark " << v.id << " removed, yet in the solve";
+      in_solve += v.in_solve;
+      removed += v.dynamic;
+    }
+  });
+  std::printf("verdicts over %d frames: %d in a solve, %d removed\n", frames, in_solve, removed);
+  ASSERT_TRUE(est.initialized());
+  EXPECT_GT(in_solve, 100);
+  EXPECT_GT(removed, 0);
+}
+
 }  // namespace
 }  // namespace gf

@@ -18,8 +18,10 @@ cv::Mat personMask() {  // 40x30 image, "person" in columns 10..14
   return m;
 }
 
-FeatureVerdict verdict(int id, TimeNs t, double u, int n_obs, bool judged, bool dynamic) {
+FeatureVerdict verdict(int id, TimeNs t, double u, int n_obs, bool judged, bool dynamic,
+                       bool in_solve = false) {
   FeatureVerdict v;
+  v.in_solve = in_solve;
   v.id = id;
   v.t_ns = t;
   v.u = u;
@@ -46,19 +48,20 @@ TEST(DynamicEval, OnMaskRoundsAndHonoursTheMargin) {
 
 TEST(DynamicEval, CountsPerTrackByMajorityAndRemovalAtAnyFrame) {
   const std::map<TimeNs, cv::Mat> masks{{1, personMask()}, {2, personMask()}, {3, personMask()}};
-  DynamicFeatureCounter c(0);
+  DynamicFeatureCounter c(0, 3);
   // Track 1: on the person twice, off once, removed at frame 3. Track 2: static, kept.
-  // Track 3: static, wrongly removed. Track 4: on the person, dropped before the solve (1 obs).
-  // Track 5: on the person, reached the solve, never judged. Track 6: half on -> static.
+  // Track 3: static (6..8 px from the person), wrongly removed. Track 4: on the person, dropped
+  // before the solve (1 obs). Track 5: on the person, in a solve, never judged. Track 6: half
+  // on -> boundary. Track 7: static, 2 observations but never in a solve (not initialised).
   c.add(1, {verdict(1, 1, 12, 1, false, false), verdict(2, 1, 30, 1, false, false),
             verdict(3, 1, 2, 1, false, false), verdict(4, 1, 11, 1, false, false),
             verdict(6, 1, 12, 1, false, false)}, masks);
   c.add(2, {verdict(1, 2, 13, 2, false, false), verdict(2, 2, 31, 2, false, false),
             verdict(3, 2, 3, 2, false, false), verdict(5, 2, 14, 1, false, false),
-            verdict(6, 2, 20, 2, false, false)}, masks);
-  c.add(3, {verdict(1, 3, 20, 3, true, true), verdict(2, 3, 32, 3, true, false),
-            verdict(3, 3, 4, 3, true, true), verdict(5, 3, 14, 2, false, false),
-            verdict(6, 2, 20, 2, true, false)}, masks);  // 6: repeated observation, not recounted
+            verdict(6, 2, 20, 2, false, false), verdict(7, 2, 35, 2, false, false)}, masks);
+  c.add(3, {verdict(1, 3, 20, 3, true, true), verdict(2, 3, 32, 3, true, false, true),
+            verdict(3, 3, 4, 3, true, true), verdict(5, 3, 14, 2, false, false, true),
+            verdict(6, 2, 20, 2, true, false, true)}, masks);  // 6: repeated observation, not recounted
   const nlohmann::json j = c.toJson();
   const auto& p = j["tracks"]["people"];
   const auto& s = j["tracks"]["static"];
@@ -67,12 +70,17 @@ TEST(DynamicEval, CountsPerTrackByMajorityAndRemovalAtAnyFrame) {
   EXPECT_EQ(p["in_solve"], 2);  // 1, 5
   EXPECT_EQ(p["judged"], 1);
   EXPECT_EQ(p["dropped_before_solve"], 1);
-  EXPECT_EQ(s["tracks"], 3);  // 2, 3, 6
+  EXPECT_EQ(s["tracks"], 3);  // 2, 3, 7
   EXPECT_EQ(s["removed"], 1);
-  EXPECT_EQ(s["in_solve"], 3);
+  EXPECT_EQ(s["in_solve"], 2);  // 2, 3 (removed: it would have entered)
+  EXPECT_EQ(s["dropped_before_solve"], 1);  // 7
+  EXPECT_EQ(j["tracks"]["boundary"]["tracks"], 1);  // 6
+  EXPECT_EQ(j["tracks"]["boundary"]["in_solve"], 1);
+  EXPECT_DOUBLE_EQ(j["boundary_removed_share"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(j["people_removed_share"].get<double>(), 0.5);
-  EXPECT_DOUBLE_EQ(j["static_removed_share"].get<double>(), 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(j["static_removed_share"].get<double>(), 0.5);
   EXPECT_DOUBLE_EQ(j["people_removed_any_stage_share"].get<double>(), 2.0 / 3.0);
+  EXPECT_EQ(j["band_px"], 3);
   EXPECT_DOUBLE_EQ(j["people_removed_of_judged_share"].get<double>(), 1.0);
   // Per observation: the judged observations of the frame processed (frame 3): track 1 at
   // u = 20 is off the mask then, so the person count has no judged observation.
