@@ -21,7 +21,7 @@ constexpr double kEpochKeepS = 60.0;        // epochs older than this are droppe
 }  // namespace
 
 GnssFusion::GnssFusion(const GnssFusionOptions& opt, const Eigen::Vector3d& lever_i)
-    : opt_(opt), lever_i_(lever_i) {}
+    : opt_(opt), lever_i_(lever_i), degraded_(opt.degraded_min_sats, opt.degraded_after_s) {}
 
 void GnssFusion::addEpoch(const GnssEpoch& e) {
   if (!nav_) return;
@@ -88,7 +88,7 @@ void GnssFusion::screenEpoch(Buffered& b, const Window& w, std::size_t i, double
     b.clock_seed[g] = v[v.size() / 2];
   }
   const int usable = b.prepared.usable();
-  if (usable > 0) last_usable_t_ = b.raw.t_ns;
+  degraded_.addEpoch(b.raw.t_ns, b.prepared.acquiring(), usable);
   emit(b.raw.t_ns, "gnss_epoch",
        {{"n_obs", b.raw.obs.size()}, {"n_used", usable}, {"rejected", counts},
         {"gated", !initialized_ ? "not_initialized" : (gated ? "lowspeed" : "none")}});

@@ -26,6 +26,7 @@
 #include "estimator/factors/marginalization.hpp"
 #include "estimator/gnss/ephemeris.hpp"
 #include "estimator/gnss_fusion/anchor_filter.hpp"
+#include "estimator/gnss_fusion/degraded_monitor.hpp"
 #include "estimator/gnss_fusion/global_init.hpp"
 #include "estimator/types/event.hpp"
 #include "estimator/types/pose.hpp"
@@ -129,8 +130,7 @@ class GnssFusion {
   double anchor_prior_yaw_ = 0;
   std::string last_init_status_;
   bool lowspeed_ = false;
-  bool degraded_ = false;
-  TimeNs last_usable_t_ = -1;             // last epoch with >= 1 usable satellite
+  gnss_fusion::DegradedMonitor degraded_;
   std::vector<Event> events_;
   // anchor filter path
   gnss_fusion::AnchorFilter filter_;

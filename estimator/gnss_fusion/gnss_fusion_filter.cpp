@@ -121,7 +121,7 @@ void GnssFusion::emitEpoch(const Buffered& b, const char* gated, double speed, c
             {"el_deg", s.el_rad * 180 / M_PI}, {"residual_m", s.residual_m}});
   }
   const int usable = b.prepared.usable();
-  if (usable > 0) last_usable_t_ = b.raw.t_ns;
+  degraded_.addEpoch(b.raw.t_ns, b.prepared.acquiring(), usable);
   nlohmann::json j = {{"n_obs", b.raw.obs.size()}, {"n_used", usable}, {"rejected", counts},
                       {"gated", gated}, {"speed_mps", speed}};
   if (up) {

@@ -13,7 +13,7 @@ namespace {
   X(huber_pr) X(clock_bias_rw_m) X(clock_drift_rw_mps) X(anchor_prior_m) X(yaw_prior_rad)    \
   X(use_doppler) X(init_min_epochs) X(init_span_s) X(init_min_distance_m) X(reinit_outage_s)  \
   X(pose_coupling) X(anchor_rw_h_m) X(anchor_rw_v_m) X(yaw_rw_rad) X(innovation_sigmas)        \
-  X(reinit_gated_epochs)
+  X(reinit_gated_epochs) X(degraded_min_sats)
 
 }  // namespace
 
@@ -39,6 +39,8 @@ void loadGnssFusionOptions(StrictMap& m, GnssFusionOptions& o) {
   positive("innovation_sigmas", o.innovation_sigmas);
   if (o.elevation_mask_deg < -90 || o.elevation_mask_deg > 90)
     m.fail(m.node(), "key '" + m.keyPath("elevation_mask_deg") + "': must be in [-90, 90]");
+  if (o.degraded_min_sats < 1)
+    m.fail(m.node(), "key '" + m.keyPath("degraded_min_sats") + "': must be >= 1");
   if (o.init_min_epochs < 2)
     m.fail(m.node(), "key '" + m.keyPath("init_min_epochs") + "': must be >= 2");
 }

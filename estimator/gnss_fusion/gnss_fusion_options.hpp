@@ -41,7 +41,9 @@ struct GnssFusionOptions {
   bool use_lowspeed_gate = true;
   double lowspeed_mps = 0.3;            // horizontal speed at the epoch below -> not used, m/s
                                         // (pose_coupling: mean speed of the window)
-  double degraded_after_s = 1.5;        // no usable satellite for this long -> gnss_degraded, s
+  double degraded_after_s = 1.5;        // < degraded_min_sats available this long -> gnss_degraded, s
+  int degraded_min_sats = 4;            // available satellites of a standalone fix (fewer:
+                                        // degraded, still fused; gnss_fusion/degraded_monitor.hpp)
   // --- weights ---
   double pr_sigma_m = 1.0;              // zenith code std, m: sigma^2 = pr_std^2 + (s/sin el)^2
   double dopp_sigma_mps = 0.1;          // zenith range-rate std, m/s (same elevation model)

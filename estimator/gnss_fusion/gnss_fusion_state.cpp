@@ -77,12 +77,13 @@ void GnssFusion::tryGlobalInit(const Window& w) {
 }
 
 void GnssFusion::trackDegraded(TimeNs t) {
-  if (last_usable_t_ < 0) last_usable_t_ = t;  // grace period from the first solve
-  const double since = toSec(t - last_usable_t_);
-  const bool deg = since > opt_.degraded_after_s;
-  if (deg && !degraded_) emit(t, "gnss_degraded", {{"since_s", since}});
-  if (!deg && degraded_) emit(t, "gnss_recovered", {});
-  degraded_ = deg;
+  const auto tr = degraded_.check(t);
+  if (!tr) return;
+  if (tr->degraded)
+    emit(t, "gnss_degraded", {{"since_s", tr->since_s}, {"available", tr->available}, {"usable", tr->usable},
+                              {"min_sats", opt_.degraded_min_sats}});
+  else
+    emit(t, "gnss_recovered", {{"available", tr->available}, {"usable", tr->usable}});
 }
 
 std::optional<std::pair<Eigen::Vector3d, double>> GnssFusion::anchor() const {

@@ -47,6 +47,12 @@ int PreparedEpoch::usable() const {
   return static_cast<int>(std::count_if(sats.begin(), sats.end(), [](const SatMeas& s) { return s.usable(); }));
 }
 
+int PreparedEpoch::acquiring() const {
+  return static_cast<int>(std::count_if(sats.begin(), sats.end(), [](const SatMeas& s) {
+    return s.reject == Reject::None || s.reject == Reject::Track;
+  }));
+}
+
 namespace {
 
 Reject screen(const GnssObservation& o, double el_rad, const GnssFusionOptions& opt) {

@@ -48,6 +48,7 @@ struct PreparedEpoch {
   double gps_time_s = 0;
   std::vector<SatMeas> sats;
   int usable() const;
+  int acquiring() const;  // usable, or rejected only for too few tracked epochs (yet)
 };
 
 /// Models and screens every observation at receiver position rx_ecef (m).
