@@ -1,5 +1,7 @@
 #include "estimator/backend/estimator.hpp"
 
+#include "estimator/backend/bias_prior.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -282,6 +284,8 @@ void Estimator::afterFeatures(std::unique_ptr<Frame> f, const FrameFeatures& ff,
   build_ms_ = marg_ms_ = 0;
   if (!initialized_) {
     if (tryInitialize()) {
+      if (!prior_ && opt_.acc_bias_prior_sigma > 0)
+        prior_ = accBiasPrior(window_.front(), opt_.acc_bias_prior_sigma);
       solve_ms = optimize();
       removeOutliers();
     } else if (window_.size() > static_cast<std::size_t>(opt_.window_size)) {

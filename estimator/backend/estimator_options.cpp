@@ -14,7 +14,7 @@ namespace {
   X(huber) X(outlier_reproj_px) X(min_depth_m) X(max_depth_m) X(depth_noise_k) X(depth_noise_c)               \
   X(max_landmarks) X(min_obs_for_landmark) X(use_wheel) X(use_depth) X(imu_gyro_for_wheel)   \
   X(use_planar) X(roll_n) X(pitch_n) X(zpw_n) X(estimate_extrinsic) X(marg_schur_landmarks) X(acc_n) X(gyr_n)        \
-  X(acc_w) X(gyr_w) X(wheel_v_n) X(wheel_w_n) X(init_still_acc_std) X(init_still_gyr_std)        \
+  X(acc_w) X(gyr_w) X(wheel_v_n) X(wheel_w_n) X(acc_bias_prior_sigma) X(init_still_acc_std) X(init_still_gyr_std)        \
   X(init_still_gyr_max)    \
   X(init_still_wheel_mps) X(init_still_parallax_px) X(init_still_time_s)                     \
   X(init_visual_min_frames) X(init_min_depth_points) X(fail_max_ba) X(fail_max_bg)           \
@@ -31,7 +31,7 @@ namespace {
 nlohmann::json trackerJson(const TrackerOptions& t) {
   nlohmann::json j;
 #define GF_T(m) j[#m] = t.m;
-  GF_T(max_features) GF_T(min_distance_px) GF_T(quality) GF_T(klt_window) GF_T(klt_levels)
+  GF_T(max_features) GF_T(min_distance_px) GF_T(quality) GF_T(min_eigen) GF_T(klt_window) GF_T(klt_levels)
   GF_T(flow_back) GF_T(flow_back_max_px) GF_T(ransac) GF_T(ransac_px) GF_T(ransac_focal_px)
   GF_T(ransac_confidence) GF_T(equalize) GF_T(depth_min_m) GF_T(depth_max_m) GF_T(border_px)
 #undef GF_T
@@ -61,6 +61,7 @@ void validate(const EstimatorOptions& o) {
   need(o.min_depth_m > 0 && o.max_depth_m > o.min_depth_m, "bad depth range");
   need(o.depth_noise_k >= 0 && o.depth_noise_c > 0, "bad depth noise");
   need(o.roll_n > 0 && o.pitch_n > 0 && o.zpw_n > 0, "planar noise must be > 0");
+  need(o.acc_bias_prior_sigma >= 0, "acc_bias_prior_sigma must be >= 0 (0: no prior)");
   need(o.max_landmarks >= 10, "max_landmarks must be >= 10");
   need(o.min_obs_for_landmark >= 2, "min_obs_for_landmark must be >= 2");
   need(o.init_visual_min_frames >= 3 && o.init_visual_min_frames <= o.window_size + 1,

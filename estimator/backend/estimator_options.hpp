@@ -69,6 +69,12 @@ struct EstimatorOptions {
   // Noise overrides; negative = take the value from the calibration file.
   double acc_n = -1, gyr_n = -1, acc_w = -1, gyr_w = -1;  // as gf::Calibration
   double wheel_v_n = -1, wheel_w_n = -1;                   // as gf::Calibration
+  // Accelerometer-bias prior b_a ~ N(0, sigma^2) per axis at each initialization, m/s^2; 0: none
+  // (backend/bias_prior.hpp: without it a vision-poor straight drive trades pitch for b_a).
+  // Off by default: with 0.1 most quick ATEs drop (office3 0.018 -> 0.011 m, slope1 0.076 ->
+  // 0.030, campus_lowspeed 0.161 -> 0.076) but the carpet-pull detection comes one to two
+  // frames later (anomaly quick latency 0.467 -> 0.6 s, bound 0.5; 0.534 s with 0.2 or 0.3).
+  double acc_bias_prior_sigma = 0.0;
   // --- initialization ---
   double init_still_acc_std = 0.05;    // acc spread allowed above the noise floor, m/s^2
   double init_still_gyr_std = 0.01;    // gyro spread allowed above the noise floor, rad/s

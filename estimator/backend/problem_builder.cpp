@@ -22,6 +22,12 @@ constexpr double kMaxImuIntervalS = 10.0;  // longer preintegrations are not tru
 
 }  // namespace
 
+static bool priorHoldsPose(const MarginalizationInfo* prior) {
+  if (!prior || !prior->ready()) return false;
+  const std::vector<int>& sizes = prior->keptAmbientSizes();
+  return std::find(sizes.begin(), sizes.end(), kPoseSize) != sizes.end();
+}
+
 std::vector<int> selectLandmarks(const FeatureManager& fm, int max, int min_obs) {
   std::vector<std::pair<int, int>> cand;  // (-obs count, id)
   for (const auto& kv : fm.landmarks()) {
@@ -102,7 +108,7 @@ void buildProblem(ceres::Problem& problem, const FactorContext& c, Window& w, Fe
   }
   problem.AddParameterBlock(c.T_i_c, kPoseSize, newPoseManifold());
   if (!o.estimate_extrinsic) problem.SetParameterBlockConstant(c.T_i_c);
-  if (!prior) problem.SetParameterBlockConstant(w[0].pose);
+  if (!priorHoldsPose(prior.get())) problem.SetParameterBlockConstant(w[0].pose);  // the gauge
   for (std::size_t k = 1; k < w.size(); ++k) {
     Frame& i = w[k - 1];
     Frame& j = w[k];

@@ -32,15 +32,28 @@ int countSet(const std::vector<unsigned char>& s) {
   return static_cast<int>(std::count(s.begin(), s.end(), static_cast<unsigned char>(1)));
 }
 
-// Shi-Tomasi corners in the free area of the mask, at least min_dist from each other (OpenCV)
-// and from every existing feature (checked exactly: the mask circles are rasterised).
+// Shi-Tomasi score (smaller eigenvalue of the gradient matrix, blockSize 3, Sobel 3, as in
+// cv::goodFeaturesToTrack) at an integer corner, from its 7x7 neighbourhood.
+double cornerScore(const cv::Mat& gray, const cv::Point2f& c) {
+  const int x = cvRound(c.x), y = cvRound(c.y);
+  const cv::Rect r = cv::Rect(x - 3, y - 3, 7, 7) & cv::Rect(0, 0, gray.cols, gray.rows);
+  cv::Mat eig;
+  cv::cornerMinEigenVal(gray(r), eig, 3, 3);
+  return eig.at<float>(y - r.y, x - r.x);
+}
+
+// Shi-Tomasi corners in the free area of the mask, at least min_dist from each other (OpenCV),
+// from every existing feature (checked exactly: the mask circles are rasterised) and with a
+// score of at least min_eigen.
 std::vector<cv::Point2f> detectCorners(const cv::Mat& gray, const cv::Mat& mask, int want,
-                                       double quality, int min_dist,
+                                       const TrackerOptions& o,
                                        const std::vector<cv::Point2f>& existing) {
   std::vector<cv::Point2f> corners, out;
-  cv::goodFeaturesToTrack(gray, corners, want, quality, min_dist, mask);
+  const int min_dist = o.min_distance_px;
+  cv::goodFeaturesToTrack(gray, corners, want, o.quality, min_dist, mask);
   const float d2min = static_cast<float>(min_dist) * static_cast<float>(min_dist);
   for (const cv::Point2f& c : corners) {
+    if (o.min_eigen > 0 && cornerScore(gray, c) < o.min_eigen) continue;
     bool free = true;
     for (const cv::Point2f& e : existing) {
       const cv::Point2f d = c - e;
@@ -261,7 +274,7 @@ void FeatureTracker::applyMaskAndDetect(const cv::Mat& gray, std::vector<Track>&
   std::vector<cv::Point2f> existing;
   for (const Track& t : tracks) existing.push_back(t.uv);
   const std::vector<cv::Point2f> corners =
-      detectCorners(gray, mask, want, opt_.quality, opt_.min_distance_px, existing);
+      detectCorners(gray, mask, want, opt_, existing);
   for (const cv::Point2f& c : corners) tracks.push_back(Track{next_id_++, 1, c, Eigen::Vector3d(0, 0, 1)});
   res.n_new = static_cast<int>(corners.size());
 }

@@ -8,6 +8,7 @@ void loadTrackerOptions(StrictMap& m, TrackerOptions& o) {
   m.getInRange("max_features", o.max_features, 1, 10000);
   m.getInRange("min_distance_px", o.min_distance_px, 1, 1000);
   m.getInRange("quality", o.quality, 1e-6, 1.0);
+  m.getInRange("min_eigen", o.min_eigen, 0.0, 1e3);
   m.getInRange("klt_window", o.klt_window, 3, 201);
   m.getInRange("klt_levels", o.klt_levels, 0, 8);
   m.get("flow_back", o.flow_back);

@@ -84,6 +84,36 @@ TEST(FeatureTracker, FirstFrameCountAndSpacing) {
   EXPECT_GE(dmin, 30.0);
 }
 
+// A plain wall with sensor noise (grey 128, noise std 2): the quality level is relative to the
+// best corner, so without the absolute floor the noise itself yields corners; with it, none.
+// A textured view keeps (almost) all of its corners.
+TEST(FeatureTracker, ScoreFloorRejectsImageNoiseCorners) {
+  const CameraModel cam(test::testIntrinsics());
+  cv::Mat noise(kH, kW, CV_8UC3, cv::Scalar(128, 128, 128));
+  cv::Mat n(kH, kW, CV_16SC3);
+  cv::theRNG().state = 7;
+  cv::randn(n, 0, 2.0);
+  cv::Mat plain;
+  noise.convertTo(plain, CV_16SC3);
+  plain += n;
+  plain.convertTo(plain, CV_8UC3);
+  TrackerOptions off, on;
+  off.min_eigen = 0;
+  on.min_eigen = 3e-4;
+  const auto count = [&](const TrackerOptions& o, const cv::Mat& img) {
+    FeatureTracker tr(o, cam);
+    return tr.track(frame(img, 0)).features.size();
+  };
+  const cv::Mat textured = test::renderFrame(test::texturedCanvas(1), test::shiftH(0, 0));
+  const std::size_t plain_off = count(off, plain), plain_on = count(on, plain);
+  const std::size_t tex_off = count(off, textured), tex_on = count(on, textured);
+  std::printf("[ floor ] noise-only wall: %zu corners without the floor, %zu with; textured: %zu, %zu\n",
+              plain_off, plain_on, tex_off, tex_on);
+  EXPECT_GT(plain_off, 50u);
+  EXPECT_EQ(plain_on, 0u);
+  EXPECT_GE(tex_on, tex_off * 9 / 10);
+}
+
 // Integer shifts are exact copies: every inner track within 0.1 px. Sub-pixel shifts (exact
 // box-filtered renderings) carry KLT's interpolation bias: >= 98 % within 0.1 px.
 TEST(FeatureTracker, IntegerAndSubpixelTranslation) {
