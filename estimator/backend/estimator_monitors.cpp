@@ -142,11 +142,20 @@ void Estimator::monitorNewest() {
   // A wheel flagged anomalous has no say in the stillness vote (ZUPT never overrides the
   // anomaly): IMU and vision decide, both must agree.
   static const std::vector<WheelSample> kNoWheel;
-  const MotionVotes m = classifyMotion(j.imu_raw, i.bg(), anomaly ? kNoWheel : j.wheel_raw,
-                                       par.median_px, par.n, motion_opt_);
+  MotionVotes m = classifyMotion(j.imu_raw, i.bg(), anomaly ? kNoWheel : j.wheel_raw,
+                                 par.median_px, par.n, motion_opt_);
   // Without visual evidence the GLRT alone cannot tell rest from a steady drive: with the
   // wheel excluded, no stillness (slope1: a false ZUPT held the robot rolling downhill).
-  const bool still_now = m.stationary && !(anomaly && !m.has_visual);
+  bool still_now = m.stationary && !(anomaly && !m.has_visual);
+  // Except when the raw IMU (GLRT) and the wheels both say "at rest" and vision has nothing to
+  // say: then the anomaly came from the velocity state (IMU translation = v dt), which nothing
+  // observes without vision. Trusting it would keep the wheel out for good and the drift running
+  // (motionblur3 full: 12 s of slip, then parked with v = 1.3 m/s flagged every frame).
+  const MotionVotes raw = anomaly ? classifyMotion(j.imu_raw, i.bg(), j.wheel_raw, par.median_px, par.n, motion_opt_) : m;
+  if (anomaly && !raw.has_visual && raw.imu_still && raw.wheel_still) {
+    m = raw;
+    still_now = true;
+  }
   // Debounce: enter after zupt_min_frames consecutive still intervals, leave at the first
   // moving one (a false ZUPT on a slowly moving robot costs more than a late one).
   still_count_ = still_now ? still_count_ + 1 : 0;
