@@ -169,8 +169,9 @@ int sumField(const std::vector<Event>& ev, const char* field) {
 TEST(CornerCases, ConsistencyCheckRejectsMovingFeatures) {
   test::SceneOptions so;
   so.duration_s = 6.0;
-  so.n_dynamic = 80;  // a walking crowd in front of the start
-  so.dynamic_speed_mps = 0.5;
+  so.n_dynamic = 200;  // a crowd walking at 1 m/s in front of the start (with 80 at 0.5 m/s the
+  // Huber loss alone kept the ATE within 1e-6 m of the check's: no test of the check)
+  so.dynamic_speed_mps = 1.0;
   EstimatorOptions o = testOptions();
   const RunResult on = runScene(so, o);
   o.use_consistency_check = false;
