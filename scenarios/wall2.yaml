@@ -8,7 +8,7 @@ duration: 90
 seed: 6
 gating: false
 gating_reason: >
-  quick run (seed 6): wheel_dynamic init at 0.53 s (bound 1.5 s met) and ATE 0.103 m (bound 0.12 m met), but wheel odometry alone gives 0.015 m on the straight textureless corridor (must_beat wheel_odometry kept: the paper's per-sequence baseline table is not in DESIGN.md, so whether the paper beat wheel odometry on Wall2 is not established here).
+  quick run (seed 6, 320x240, session 5): wheel_dynamic init at 0.53 s (bound 1.5 s met) and ATE 0.064 m (bound 0.12 m met), but wheel odometry alone gives 0.015 m on the straight textureless corridor (must_beat wheel_odometry kept: the paper's per-sequence baseline table is not in DESIGN.md, so whether the paper beat wheel odometry on Wall2 is not established here). Full run (640x480, 90 s) FAILS: the plain walls' image noise gives Shi-Tomasi corners (scores 6e-5..9e-5, half lost to flow-back each frame), so it initializes visual at 0.73 s, and pitch and accelerometer bias drift together (b_a -1.0 m/s^2, pitch -5 deg, z +1.5 m): ATE 1.82 m vs wheel odometry 0.28 m. Measured remedies, both off by default for their side effects: tracker.min_eigen 3e-4 (wheel_dynamic init, 0.38 m; starves motion-blurred views) and acc_bias_prior_sigma 0.1 (1.12 m; carpet-pull detection past its bound).
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   waypoints:
