@@ -129,12 +129,13 @@ Scenario loadScenario(const std::string& path, bool quick, const std::vector<std
       c.init.mode.empty() && c.init.time_max_s < 0 && c.baselines.must_beat.empty() &&
       c.detections.empty() && !c.dynamic_features.enabled() && c.gnss.lowspeed_gated_min < 0 &&
       c.gnss.fast_gated_max < 0 && c.gnss.nlos_rejected_min < 0 && c.gnss.enu_must_beat.empty() &&
-      c.gnss.drift_must_beat.empty())
+      c.gnss.drift_must_beat.empty() && c.gnss.growth_must_beat.empty())
     top.fail(root, "key 'checks': expected at least one check (a scenario that cannot fail checks nothing)");
   const std::pair<const char*, const std::vector<std::string>*> compared[] = {
       {"baselines.must_beat", &c.baselines.must_beat},
       {"gnss.enu_must_beat", &c.gnss.enu_must_beat},
-      {"gnss.drift_must_beat", &c.gnss.drift_must_beat}};
+      {"gnss.drift_must_beat", &c.gnss.drift_must_beat},
+      {"gnss.growth_must_beat", &c.gnss.growth_must_beat}};
   for (const auto& [key, names] : compared)
     for (const auto& name : *names)
       if (std::find(s.baselines.begin(), s.baselines.end(), name) == s.baselines.end())

@@ -53,6 +53,9 @@ struct GnssCheck {
   std::vector<std::string> enu_must_beat;    // baselines whose ENU RMSE (no alignment) must be larger
   std::vector<std::string> drift_must_beat;  // local estimators (e.g. no_gnss) whose horizontal ENU
                                              // drift (placed by their first pose) must be larger
+  double growth_t0_s = -1, growth_t1_s = -1;  // growth_window_s: [t0, t1] (e.g. few satellites), s
+  std::vector<std::string> growth_must_beat;  // local estimators whose horizontal error growth over
+                                              // the window (placed at its start) must be larger
 };
 
 /// Walking people (#7): the moving-consistency check against the sim's walker masks, per

@@ -187,6 +187,16 @@ void parseChecks(StrictMap m, Checks& out) {
   g.getInRange("nlos_rejected_min", out.gnss.nlos_rejected_min, 0.0, 1.0);
   g.getStrings("enu_must_beat", out.gnss.enu_must_beat);
   g.getStrings("drift_must_beat", out.gnss.drift_must_beat);
+  if (g.has("growth_window_s")) {
+    const std::vector<double> w = g.getVector("growth_window_s", 2);
+    if (!(w[0] >= 0 && w[1] > w[0]))
+      g.fail(g.node(), "key 'checks.gnss.growth_window_s': expected [t0, t1] with 0 <= t0 < t1 (s)");
+    out.gnss.growth_t0_s = w[0];
+    out.gnss.growth_t1_s = w[1];
+  }
+  g.getStrings("growth_must_beat", out.gnss.growth_must_beat);
+  if (!out.gnss.growth_must_beat.empty() && out.gnss.growth_t0_s < 0)
+    g.fail(g.node(), "key 'checks.gnss.growth_must_beat': needs growth_window_s");
   g.finish();
   m.finish();
 }

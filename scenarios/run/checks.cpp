@@ -89,6 +89,10 @@ void gnssChecks(const GnssCheck& c, const nlohmann::json& metrics, const nlohman
     out.push_back(lowerThan("gnss.enu_beats." + b, field(metrics, "enu_rmse_m"),
                             at(baselines, {key.c_str(), "enu", "ate_rmse_m"}), "ENU RMSE [m]", b));
   }
+  for (const auto& b : c.growth_must_beat)
+    out.push_back(lowerThan("gnss.growth_beats." + b, at(g, {"growth", "estimator", "growth_m"}),
+                            at(g, {"growth", "baselines", b.c_str(), "growth_m"}),
+                            "horizontal ENU error growth over the window [m]", b));
   for (const auto& b : c.drift_must_beat)
     out.push_back(lowerThan("gnss.drift_beats." + b, at(g, {"enu_drift", "h_drift_pct"}),
                             at(g, {"enu_drift", "baselines", b.c_str(), "h_drift_pct"}),

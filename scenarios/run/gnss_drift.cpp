@@ -34,16 +34,36 @@ struct Placement {
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // m
 };
 
-/// ENU placement of a local trajectory from its first pose: the truth's position and yaw there.
-Placement firstPosePlacement(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& traj) {
+/// ENU placement of a local trajectory from its first pose at or after t0 (s): the truth's
+/// position and yaw there.
+Placement placementAt(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& traj, double t0) {
   Placement p;
   Pose gt;
-  if (traj.empty() || !truthPoseAt(truth, traj.front().t, gt)) return p;
-  const Eigen::Matrix3d R = gt.q.toRotationMatrix() * traj.front().T.q.toRotationMatrix().transpose();
+  const auto it = std::find_if(traj.begin(), traj.end(), [&](const StampedPose& s) { return s.t >= t0; });
+  if (it == traj.end() || !truthPoseAt(truth, it->t, gt)) return p;
+  const Eigen::Matrix3d R = gt.q.toRotationMatrix() * it->T.q.toRotationMatrix().transpose();
   p.yaw = std::atan2(R(1, 0), R(0, 0));
-  p.offset = gt.p - rotZ(p.yaw) * traj.front().T.p;
+  p.offset = gt.p - rotZ(p.yaw) * it->T.p;
   p.ok = true;
   return p;
+}
+
+Placement firstPosePlacement(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& traj) {
+  return traj.empty() ? Placement{} : placementAt(truth, traj, traj.front().t);
+}
+
+/// Horizontal error (m) of the first pose at or after t and of the last at or before t.
+bool errorsAt(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& traj, double t0, double t1,
+              const Placement& p, double* e0, double* e1) {
+  const auto err = [&](const StampedPose& s, double* e) {
+    Pose gt;
+    if (!truthPoseAt(truth, s.t, gt)) return false;
+    *e = (rotZ(p.yaw) * s.T.p + p.offset - gt.p).head<2>().norm();
+    return true;
+  };
+  const auto a = std::find_if(traj.begin(), traj.end(), [&](const StampedPose& s) { return s.t >= t0; });
+  const auto b = std::find_if(traj.rbegin(), traj.rend(), [&](const StampedPose& s) { return s.t <= t1; });
+  return a != traj.end() && b != traj.rend() && a->t < b->t && err(*a, e0) && err(*b, e1);
 }
 
 void addDriftPct(nlohmann::json& j, double distance_m) {
@@ -99,6 +119,26 @@ nlohmann::json enuDriftMetrics(const std::vector<StampedPose>& truth, const std:
   return out;
 }
 
+nlohmann::json errorGrowthMetrics(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& est_enu,
+                                  const NamedTrajectories& locals, double t0, double t1) {
+  nlohmann::json out = {{"window_s", {t0, t1}}, {"baselines", nlohmann::json::object()}};
+  const auto one = [&](const std::vector<StampedPose>& traj, const Placement& p) {
+    double e0 = 0, e1 = 0;
+    if (!p.ok || !errorsAt(truth, traj, t0, t1, p, &e0, &e1))
+      return nlohmann::json{{"growth_m", nullptr}, {"error", "no poses across the window"}};
+    return nlohmann::json{{"h_error_start_m", e0}, {"h_error_end_m", e1}, {"growth_m", e1 - e0}};
+  };
+  Placement enu;
+  enu.ok = true;  // already in ENU
+  out["estimator"] = one(est_enu, enu);
+  for (const auto& [name, traj] : locals) {
+    nlohmann::json b = one(traj, placementAt(truth, traj, t0));
+    b["placement"] = "truth position and yaw at the window start";
+    out["baselines"][name] = b;
+  }
+  return out;
+}
+
 nlohmann::json gnssMetrics(const Scenario& s, const std::vector<Event>& events, const std::vector<StampedPose>& truth,
                            const std::vector<StampedPose>& est_enu, const NamedTrajectories& baselines) {
   nlohmann::json out = lowSpeedGatingMetrics(events, truth, s.checks.gnss.lowspeed_mps);
@@ -109,6 +149,14 @@ nlohmann::json gnssMetrics(const Scenario& s, const std::vector<Event>& events, 
   for (const auto& [name, traj] : baselines)
     if (std::find(names.begin(), names.end(), name) != names.end()) locals.emplace_back(name, traj);
   out["enu_drift"] = enuDriftMetrics(truth, est_enu, locals);
+  if (s.checks.gnss.growth_t0_s >= 0) {
+    NamedTrajectories grown;
+    for (const auto& [name, traj] : baselines)
+      if (std::find(s.checks.gnss.growth_must_beat.begin(), s.checks.gnss.growth_must_beat.end(), name) !=
+          s.checks.gnss.growth_must_beat.end())
+        grown.emplace_back(name, traj);
+    out["growth"] = errorGrowthMetrics(truth, est_enu, grown, s.checks.gnss.growth_t0_s, s.checks.gnss.growth_t1_s);
+  }
   return out;
 }
 

@@ -57,6 +57,14 @@ nlohmann::json enuDriftMetrics(const std::vector<StampedPose>& truth, const std:
 
 /// metrics.gnss of a GNSS scenario: the three above, for the baselines named by
 /// checks.gnss.drift_must_beat plus "no_gnss" when it ran.
+/// Horizontal ENU error growth over [t0, t1] (s): the error at the last pose at or before t1 minus
+/// the one at the first pose at or after t0; the estimator's ENU trajectory as it is, each local
+/// trajectory placed by the truth position and yaw at its first pose in the window (its error
+/// there is 0, a perfect start). metrics.gnss.growth: window_s, estimator / baselines.<name>:
+/// h_error_start_m, h_error_end_m, growth_m (null with an error when no poses span the window).
+nlohmann::json errorGrowthMetrics(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& est_enu,
+                                  const NamedTrajectories& locals, double t0, double t1);
+
 nlohmann::json gnssMetrics(const Scenario& s, const std::vector<Event>& events, const std::vector<StampedPose>& truth,
                            const std::vector<StampedPose>& est_enu, const NamedTrajectories& baselines);
 

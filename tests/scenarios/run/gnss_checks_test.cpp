@@ -144,5 +144,34 @@ TEST(GnssChecks, NotMeasurableFailsWithDetail) {
   EXPECT_NE(none[0].detail.find("GNSS off"), std::string::npos) << none[0].detail;
 }
 
+TEST(GnssChecks, GrowthWindowIsParsedAndCompared) {
+  std::string text = kScenario;
+  text.replace(text.find("drift_must_beat: [no_gnss]"), 26, "growth_window_s: [2, 8], growth_must_beat: [no_gnss]");
+  const std::string path = writeTemp(text);
+  const Scenario s = loadScenario(path);
+  EXPECT_DOUBLE_EQ(s.checks.gnss.growth_t0_s, 2.0);
+  EXPECT_DOUBLE_EQ(s.checks.gnss.growth_t1_s, 8.0);
+  ASSERT_EQ(s.checks.gnss.growth_must_beat.size(), 1u);
+  std::string bad = kScenario;
+  std::ofstream(path) << bad.replace(bad.find("drift_must_beat: [no_gnss]"), 26, "growth_window_s: [8, 2]");
+  EXPECT_THROW(loadScenario(path), InputError);  // t1 <= t0
+  std::string lone = kScenario;
+  std::ofstream(path) << lone.replace(lone.find("drift_must_beat: [no_gnss]"), 26, "growth_must_beat: [no_gnss]");
+  EXPECT_THROW(loadScenario(path), InputError);  // no window
+  std::remove(path.c_str());
+  Checks c;
+  c.gnss.growth_t0_s = 2;
+  c.gnss.growth_t1_s = 8;
+  c.gnss.growth_must_beat = {"no_gnss"};
+  nlohmann::json m = {{"gnss", {{"growth", {{"estimator", {{"growth_m", 1.2}}},
+                                            {"baselines", {{"no_gnss", {{"growth_m", 2.2}}}}}}}}}};
+  auto r = evaluateChecks(c, m, nlohmann::json::object());
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].name, "gnss.growth_beats.no_gnss");
+  EXPECT_TRUE(r[0].passed) << r[0].detail;
+  m["gnss"]["growth"]["estimator"]["growth_m"] = 2.5;
+  EXPECT_FALSE(evaluateChecks(c, m, nlohmann::json::object())[0].passed);
+}
+
 }  // namespace
 }  // namespace gf

@@ -1,5 +1,6 @@
 #include "scenarios/run/gnss_eval.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -124,6 +125,27 @@ TEST(GnssEval, DriftWithoutEnuTrajectoryIsNull) {
   const auto m = enuDriftMetrics(truth, {}, {});
   EXPECT_TRUE(m["h_drift_pct"].is_null());
   EXPECT_TRUE(m.contains("error"));
+}
+
+TEST(GnssEval, GrowthPlacesLocalAtTheWindowStart) {
+  const auto truth = lineTruth(30, [](double) { return 1.0; });
+  // ENU estimate: 0.2 m north at t <= 10 s, then the offset grows by 0.05 m/s.
+  std::vector<StampedPose> enu, local;
+  for (double t = 0; t <= 30 + 1e-9; t += 1)
+    enu.push_back({t, Pose(Eigen::Quaterniond::Identity(), Eigen::Vector3d(t, 0.2 + 0.05 * std::max(0.0, t - 10), 0))});
+  // Local: rotated 90 deg and shifted, 3 % scale drift from its start (t = 0).
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));
+  for (double t = 0; t <= 30 + 1e-9; t += 1)
+    local.push_back({t, Pose(q.conjugate(), q.conjugate() * Eigen::Vector3d(1.03 * t, 0, 0) + Eigen::Vector3d(7, 3, 0))});
+  const auto m = errorGrowthMetrics(truth, enu, {{"no_gnss", local}}, 10.0, 20.0);
+  EXPECT_NEAR(m["estimator"]["h_error_start_m"].get<double>(), 0.2, 1e-9);
+  EXPECT_NEAR(m["estimator"]["growth_m"].get<double>(), 0.5, 1e-9);  // 0.05 m/s over 10 s
+  const auto& b = m["baselines"]["no_gnss"];
+  EXPECT_NEAR(b["h_error_start_m"].get<double>(), 0.0, 1e-9);         // placed at 10 s
+  EXPECT_NEAR(b["growth_m"].get<double>(), 0.03 * 10, 1e-6);          // 3 % of the 10 m driven
+  const auto none = errorGrowthMetrics(truth, enu, {{"no_gnss", local}}, 40.0, 50.0);
+  EXPECT_TRUE(none["estimator"]["growth_m"].is_null());
+  EXPECT_TRUE(none["baselines"]["no_gnss"]["growth_m"].is_null());
 }
 
 }  // namespace
