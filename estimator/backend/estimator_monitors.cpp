@@ -144,18 +144,14 @@ void Estimator::monitorNewest() {
   static const std::vector<WheelSample> kNoWheel;
   MotionVotes m = classifyMotion(j.imu_raw, i.bg(), anomaly ? kNoWheel : j.wheel_raw,
                                  par.median_px, par.n, motion_opt_);
-  // Without visual evidence the GLRT alone cannot tell rest from a steady drive: with the
-  // wheel excluded, no stillness (slope1: a false ZUPT held the robot rolling downhill).
-  bool still_now = m.stationary && !(anomaly && !m.has_visual);
-  // Except when the raw IMU (GLRT) and the wheels both say "at rest" and vision has nothing to
-  // say: then the anomaly came from the velocity state (IMU translation = v dt), which nothing
-  // observes without vision. Trusting it would keep the wheel out for good and the drift running
-  // (motionblur3 full: 12 s of slip, then parked with v = 1.3 m/s flagged every frame).
-  const MotionVotes raw = anomaly ? classifyMotion(j.imu_raw, i.bg(), j.wheel_raw, par.median_px, par.n, motion_opt_) : m;
-  if (anomaly && !raw.has_visual && raw.imu_still && raw.wheel_still) {
-    m = raw;
-    still_now = true;
-  }
+  // stillInterval: no stillness from the GLRT alone with the wheel excluded (slope1: a false
+  // ZUPT held the robot rolling downhill), but raw IMU + wheels at rest without vision count
+  // (motionblur3 full with the bias prior: 12 s of slip, then parked with v = 1.3 m/s flagged
+  // every frame, the wheel never readmitted).
+  const MotionVotes raw =
+      anomaly ? classifyMotion(j.imu_raw, i.bg(), j.wheel_raw, par.median_px, par.n, motion_opt_) : m;
+  const bool still_now = stillInterval(m, raw, anomaly);
+  if (still_now && !m.stationary) m = raw;  // the event shows the votes that decided
   // Debounce: enter after zupt_min_frames consecutive still intervals, leave at the first
   // moving one (a false ZUPT on a slowly moving robot costs more than a late one).
   still_count_ = still_now ? still_count_ + 1 : 0;

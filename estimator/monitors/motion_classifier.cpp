@@ -69,4 +69,9 @@ MotionVotes classifyMotion(const std::vector<ImuSample>& imu, const Eigen::Vecto
   return m;
 }
 
+bool stillInterval(const MotionVotes& m, const MotionVotes& raw, bool anomaly) {
+  if (anomaly && !raw.has_visual && raw.imu_still && raw.has_wheel && raw.wheel_still) return true;
+  return m.stationary && !(anomaly && !m.has_visual);
+}
+
 }  // namespace gf

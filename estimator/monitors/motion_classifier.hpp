@@ -60,4 +60,13 @@ MotionVotes classifyMotion(const std::vector<ImuSample>& imu, const Eigen::Vecto
                            const std::vector<WheelSample>& wheel, double parallax_px,
                            int n_common, const MotionClassifierOptions& o);
 
+/// ZUPT decision for one interval. `m`: the votes with the wheel left out when the wheel-anomaly
+/// test flagged it (`anomaly`); `raw`: the votes with every sensor.
+/// - Normally m.stationary, but an anomalous wheel without visual evidence gives no stillness:
+///   the GLRT alone cannot tell rest from a steady drive.
+/// - Except when the raw IMU and the wheels both say "at rest" and vision has no evidence. The
+///   anomaly then came from the velocity state (IMU translation = v dt), which nothing observes
+///   without vision; trusting it would keep the wheel out and the drift running.
+bool stillInterval(const MotionVotes& m, const MotionVotes& raw, bool anomaly);
+
 }  // namespace gf

@@ -98,5 +98,27 @@ TEST(MotionClassifier, TwoOfThreeVotes) {
   EXPECT_TRUE(j.contains("glrt") && j.contains("wheel_m") && j.contains("parallax_px"));
 }
 
+TEST(MotionClassifier, StillIntervalRules) {
+  MotionVotes m, raw;  // m: wheel left out (anomalous); raw: every sensor
+  m.has_visual = raw.has_visual = false;
+  m.imu_still = raw.imu_still = true;
+  m.votes = m.available = 1;
+  m.stationary = true;  // IMU alone "votes" still
+  raw.has_wheel = true;
+  raw.wheel_still = false;
+  EXPECT_FALSE(stillInterval(m, raw, true));  // GLRT alone: no (steady drive looks the same)
+  raw.wheel_still = true;
+  EXPECT_TRUE(stillInterval(m, raw, true));   // raw IMU + wheels at rest, no vision: still
+  raw.has_visual = m.has_visual = true;       // vision has a say (carpet pull: it sees motion)
+  raw.visual_still = m.visual_still = false;
+  m.stationary = false;
+  EXPECT_FALSE(stillInterval(m, raw, true));
+  m.stationary = true;
+  EXPECT_TRUE(stillInterval(m, raw, true));   // IMU + vision agree without the wheel
+  EXPECT_TRUE(stillInterval(m, m, false));    // no anomaly: the votes decide
+  m.stationary = false;
+  EXPECT_FALSE(stillInterval(m, m, false));
+}
+
 }  // namespace
 }  // namespace gf
