@@ -24,10 +24,10 @@ checks:
   # Walking people (#7): consistency-check verdicts vs the sim's walker masks, per feature track
   # that entered a solve (scenarios/run/dynamic_eval.hpp, docs/dynamic-features.md; tracks on or
   # within 10 px of a silhouette without a majority on it are "boundary", in neither share).
-  # Seed 7, session 5: full run people 904 of 1063 removed (0.85), static 42 of 2444 (0.017),
-  # boundary 222 of 367; ATE 0.175 m vs 0.232 m with the check off, wheel odometry 0.229 m (all
-  # checks pass). Quick run: people 204 of 237 (0.86), static 10 of 383 (0.026); ATE 0.0297 m
-  # vs 0.0347 m check off, but wheel odometry 0.019 m on the short straight quick drive.
+  # Seed 7, session 5, dynamic_reproj_px 6: full run people 904 of 1063 removed (0.85), static
+  # 42 of 2444 (0.017); ATE 0.175 m vs 0.232 m check off (all checks pass). Back to 10 px at the
+  # end of session 5 (6 px cost campus_opensky / tree full ENU): quick people 192 of 238 (0.807),
+  # static 2 of 379 (0.005), ATE 0.0343 m vs 0.0347 m check off; full not re-measured.
   dynamic_features: {people_removed_min: 0.8, static_removed_max: 0.1}
 quick:
   duration: 25

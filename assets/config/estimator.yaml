@@ -118,7 +118,7 @@ wheel_anomaly_min_last_m: 0.005
 # Moving-consistency check: mean reprojection residual of a landmark's predicted observations
 # > dynamic_reproj_px (px at focal 600) or 3-D error > dynamic_err3d_m -> dynamic, removed
 use_consistency_check: true
-dynamic_reproj_px: 6.0        # was 10 (#7: hall1 quick walkers removed 0.64 -> 0.67)
+dynamic_reproj_px: 10.0       # 6 px (session 4) cost the full GNSS runs: campus_opensky ENU 0.38 -> 1.21 m, tree 0.73 -> 1.07 m
 dynamic_err3d_m: 2.0
 # Depth validation: camera depth used only in [min_depth_m, max_depth_m] (else triangulated);
 # where it agrees with the two-view triangulated depth the inverse depth is held constant

@@ -122,7 +122,7 @@ struct EstimatorOptions {
   double wheel_anomaly_min_last_m = 0.005;    // newest-interval mismatch needed, m per 15 Hz
   // Moving-consistency check: landmarks whose predicted observations disagree -> dynamic.
   bool use_consistency_check = true;
-  double dynamic_reproj_px = 6.0;      // mean reprojection residual, px at focal 600
+  double dynamic_reproj_px = 10.0;     // mean reprojection residual, px at focal 600 (issue #7: ~10)
   double dynamic_err3d_m = 2.0;        // mean 3-D error of the depth back-projections, m
   // Depth validation: camera depth = triangulated depth (within sigmas) -> inverse depth fixed.
   bool use_depth_validation = true;
