@@ -145,18 +145,16 @@ nlohmann::json gnssMetrics(const Scenario& s, const std::vector<Event>& events, 
   out.update(nlosRejectionMetrics(events, s.sim.gnss.truth_log.get()));
   std::vector<std::string> names = s.checks.gnss.drift_must_beat;
   if (std::find(names.begin(), names.end(), "no_gnss") == names.end()) names.push_back("no_gnss");
-  NamedTrajectories locals;
-  for (const auto& [name, traj] : baselines)
-    if (std::find(names.begin(), names.end(), name) != names.end()) locals.emplace_back(name, traj);
-  out["enu_drift"] = enuDriftMetrics(truth, est_enu, locals);
-  if (s.checks.gnss.growth_t0_s >= 0) {
-    NamedTrajectories grown;
+  const auto named = [&](const std::vector<std::string>& keep) {  // the baselines listed in keep
+    NamedTrajectories sel;
     for (const auto& [name, traj] : baselines)
-      if (std::find(s.checks.gnss.growth_must_beat.begin(), s.checks.gnss.growth_must_beat.end(), name) !=
-          s.checks.gnss.growth_must_beat.end())
-        grown.emplace_back(name, traj);
-    out["growth"] = errorGrowthMetrics(truth, est_enu, grown, s.checks.gnss.growth_t0_s, s.checks.gnss.growth_t1_s);
-  }
+      if (std::find(keep.begin(), keep.end(), name) != keep.end()) sel.emplace_back(name, traj);
+    return sel;
+  };
+  out["enu_drift"] = enuDriftMetrics(truth, est_enu, named(names));
+  if (s.checks.gnss.growth_t0_s >= 0)
+    out["growth"] = errorGrowthMetrics(truth, est_enu, named(s.checks.gnss.growth_must_beat),
+                                       s.checks.gnss.growth_t0_s, s.checks.gnss.growth_t1_s);
   return out;
 }
 
