@@ -56,6 +56,14 @@ struct GnssCheck {
   double growth_t0_s = -1, growth_t1_s = -1;  // growth_window_s: [t0, t1] (e.g. few satellites), s
   std::vector<std::string> growth_must_beat;  // local estimators whose horizontal error growth over
                                               // the window (placed at its start) must be larger
+  // Outages (sim truth: at most outage_max_sats tracked satellites reach the antenna, for at
+  // least outage_min_s): gnss_degraded at most degraded_within_s after the first such epoch,
+  // gnss_recovered at most recovered_within_s after the first epoch with more. < 0: not checked.
+  int outage_max_sats = 3;
+  double outage_min_elevation_deg = 0;  // satellites lower than this do not count, deg
+  double outage_min_s = 3.0;
+  double degraded_within_s = -1;
+  double recovered_within_s = -1;
 };
 
 /// Walking people (#7): the moving-consistency check against the sim's walker masks, per

@@ -195,6 +195,11 @@ void parseChecks(StrictMap m, Checks& out) {
     out.gnss.growth_t1_s = w[1];
   }
   g.getStrings("growth_must_beat", out.gnss.growth_must_beat);
+  g.getInRange("outage_max_sats", out.gnss.outage_max_sats, 0, 100);
+  g.getInRange("outage_min_elevation_deg", out.gnss.outage_min_elevation_deg, 0.0, 90.0);
+  g.getInRange("outage_min_s", out.gnss.outage_min_s, 0.0, 1e6);
+  g.getInRange("degraded_within_s", out.gnss.degraded_within_s, 0.0, 1e6);
+  g.getInRange("recovered_within_s", out.gnss.recovered_within_s, 0.0, 1e6);
   if (!out.gnss.growth_must_beat.empty() && out.gnss.growth_t0_s < 0)
     g.fail(g.node(), "key 'checks.gnss.growth_must_beat': needs growth_window_s");
   g.finish();

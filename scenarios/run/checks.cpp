@@ -63,6 +63,33 @@ nlohmann::json at(const nlohmann::json& j, std::initializer_list<const char*> pa
   return *p;
 }
 
+/// Outage event timing (metrics.gnss.outage, gnss_outage.cpp); `none` non-empty: no GNSS metrics.
+void outageChecks(const GnssCheck& c, const nlohmann::json& o, const std::string& none,
+                  std::vector<CheckResult>& out) {
+  const nlohmann::json counts = at(o, {"counts"});
+  const std::string why = !none.empty()        ? none
+                          : o.contains("error") ? o["error"].get<std::string>()
+                                                : "outages graded " + at(counts, {"graded"}).dump() + ", missed " +
+                                                      at(counts, {"missed"}).dump() + ", not recovered " +
+                                                      at(counts, {"not_recovered"}).dump();
+  if (c.degraded_within_s >= 0) {
+    out.push_back(upperBound("gnss.degraded_within_s", at(o, {"entry_delay_max_s"}), c.degraded_within_s, "s"));
+    out.back().detail += " (" + why + ")";
+  }
+  if (c.recovered_within_s < 0) return;
+  const nlohmann::json v = at(o, {"exit_delay_max_s"});
+  const int open_end = at(counts, {"open_at_run_end"}).is_number() ? at(counts, {"open_at_run_end"}).get<int>() : 0;
+  const bool none_ended = v.is_null() && open_end > 0 && at(counts, {"not_recovered"}) == 0 &&
+                          at(counts, {"missed"}) == 0 && at(counts, {"graded"}) == open_end;
+  if (none_ended) {  // every outage lasts to the run's end (a short run): nothing to recover from
+    out.push_back({"gnss.recovered_within_s", v, c.recovered_within_s, true,
+                   "not applicable: every outage lasts to the end of the run (" + why + ")"});
+    return;
+  }
+  out.push_back(upperBound("gnss.recovered_within_s", v, c.recovered_within_s, "s"));
+  out.back().detail += " (" + why + ")";
+}
+
 void gnssChecks(const GnssCheck& c, const nlohmann::json& metrics, const nlohmann::json& baselines,
                 std::vector<CheckResult>& out) {
   const nlohmann::json g = field(metrics, "gnss");
@@ -84,6 +111,7 @@ void gnssChecks(const GnssCheck& c, const nlohmann::json& metrics, const nlohman
   }
   if (c.nlos_rejected_min >= 0)
     out.push_back(lowerBound("gnss.nlos_rejected_share", at(g, {"nlos_rejected_share"}), c.nlos_rejected_min, nlos));
+  outageChecks(c, at(g, {"outage"}), g.is_null() ? none : "", out);
   for (const auto& b : c.enu_must_beat) {  // an estimator variant's ENU trajectory is "<name>_enu"
     const std::string key = baselines.contains(b + "_enu") ? b + "_enu" : b;
     out.push_back(lowerThan("gnss.enu_beats." + b, field(metrics, "enu_rmse_m"),

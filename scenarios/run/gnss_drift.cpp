@@ -143,6 +143,9 @@ nlohmann::json gnssMetrics(const Scenario& s, const std::vector<Event>& events, 
                            const std::vector<StampedPose>& est_enu, const NamedTrajectories& baselines) {
   nlohmann::json out = lowSpeedGatingMetrics(events, truth, s.checks.gnss.lowspeed_mps);
   out.update(nlosRejectionMetrics(events, s.sim.gnss.truth_log.get()));
+  const GnssCheck& c = s.checks.gnss;
+  out["outage"] = outageEventMetrics(events, s.sim.gnss.truth_log.get(),
+                                     {c.outage_max_sats, c.outage_min_elevation_deg, c.outage_min_s});
   std::vector<std::string> names = s.checks.gnss.drift_must_beat;
   if (std::find(names.begin(), names.end(), "no_gnss") == names.end()) names.push_back("no_gnss");
   const auto named = [&](const std::vector<std::string>& keep) {  // the baselines listed in keep

@@ -65,6 +65,23 @@ nlohmann::json enuDriftMetrics(const std::vector<StampedPose>& truth, const std:
 nlohmann::json errorGrowthMetrics(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& est_enu,
                                   const NamedTrajectories& locals, double t0, double t1);
 
+/// What counts as an outage in the sim's truth log.
+struct OutageTruth {
+  int max_sats = 3;                // at most this many signals reach the antenna
+  double min_elevation_deg = 0;    // satellites below this elevation are not counted
+  double min_outage_s = 3.0;       // shorter outages are counted, not graded
+};
+
+/// Outage events vs the sim's truth: an outage is a run of epochs at which at most max_sats
+/// tracked satellites at min_elevation_deg or higher reach the antenna (LOS or NLOS); those
+/// shorter than min_outage_s are counted but not graded. For each graded outage, entry delay = its gnss_degraded event (the
+/// first after the previous outage, up to this one's end) - its first epoch, exit delay = the
+/// next gnss_recovered - the first epoch with enough satellites again. {"entry_delay_max_s",
+/// "exit_delay_max_s" (null when nothing to grade or an event is missing), "outages",
+/// "counts"}; log null or empty: null values with "error".
+nlohmann::json outageEventMetrics(const std::vector<Event>& events, const sim::GnssTruthLog* log,
+                                  const OutageTruth& truth);
+
 nlohmann::json gnssMetrics(const Scenario& s, const std::vector<Event>& events, const std::vector<StampedPose>& truth,
                            const std::vector<StampedPose>& est_enu, const NamedTrajectories& baselines);
 
