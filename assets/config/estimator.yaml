@@ -136,6 +136,14 @@ init_wheel_min_dist_m: 0.05    # wheel distance over the window, m
 # median |gyro| over the window above gamma (rad/s: blur depends on the physical rate; the GLRT
 # is in IMU-noise units). Measured: office3 start ~0.05 rad/s, motionblur3 1.5 rad/s turns.
 init_aggressive_gyr_radps: 1.0
+# Track survival (#7): of the tracks KLT follows into a frame, the share that pass flow-back and
+# RANSAC, mean over the window. Below this the view is image noise (wall2's plain walls give
+# Shi-Tomasi corners that die within a frame or two): wheel-dynamic init, and no visual landmark
+# in the solve until it rises again (visual_unreliable_start / _end). Measured over the init
+# windows of 20 scenarios: textured views 0.80-0.97 (quick 320x240 and full 640x480), wall2
+# 0.51, hall1 full 0.56. wall2 full ATE 1.82 -> 0.22 m; motionblur3 full 0.019 -> 0.041 m
+# (gated 4.6-7.6 s, where the blurred view's tracks fail flow-back). 0: off.
+min_track_survival: 0.65
 
 tracker:
   max_features: 150

@@ -123,10 +123,13 @@ class Estimator {
   void alignWorld();
   // estimator_monitors.cpp
   bool tryWheelDynamic();
-  void noteImage(const FrameFeatures& ff);  // image quality per frame (mean intensity)
+  void noteImage(const FrameFeatures& ff);  // image quality per frame (intensity, track survival)
+  double windowSurvival() const;
+  double meanUsable(int min_track) const;  // usable features per window frame (visual_evidence)  // mean track survival over the window's frames (-1: unknown)
   void monitorNewest();  // motion classifier, ZUPT flags, wheel anomaly of the newest interval
   void dropWheel(Frame& f);
   void rejectDynamic(const FrameFeatures& ff);  // consistency check, depth validation, "features" event
+  void noteVisualReliability();  // visual_unreliable_ from the window's track survival
   double optimize();  // returns solve ms; adds assembly time to build_ms_
   void removeOutliers();
   std::string detectFailure(const Pose& prev_newest) const;
@@ -180,6 +183,8 @@ class Estimator {
   double build_ms_ = 0, marg_ms_ = 0;  // of the frame being processed
   std::unique_ptr<GnssFusion> gnss_;   // tightly-coupled GNSS (null when off)
   std::map<TimeNs, double> intensity_; // mean gray level per image (last window), 0-255
+  bool visual_unreliable_ = false;     // track survival below min_track_survival: no landmarks
+  std::map<TimeNs, double> survival_;  // share of the previous frame's tracks kept (-1: none)
   FallbackState fb_;                   // sensor outages and inconsistency checks
   std::vector<FeatureVerdict> verdicts_;  // rejectDynamic() of the newest checked frame
 };

@@ -214,8 +214,30 @@ void Estimator::rejectDynamic(const FrameFeatures& ff) {
 
 void Estimator::noteImage(const FrameFeatures& ff) {
   intensity_[ff.t_ns] = ff.mean_intensity;
+  // Tracks KLT followed into this frame (not those lost or leaving the image): kept ones plus
+  // those flow-back or RANSAC dropped.
+  const int handed = ff.n_tracked + ff.n_rejected_flowback + ff.n_rejected_ransac;
+  survival_[ff.t_ns] = handed > 0 ? static_cast<double>(ff.n_tracked) / handed : -1.0;
   const std::size_t keep = static_cast<std::size_t>(opt_.window_size) + 2;
   while (intensity_.size() > keep) intensity_.erase(intensity_.begin());
+  while (survival_.size() > keep) survival_.erase(survival_.begin());
+}
+
+double Estimator::meanUsable(int min_track) const {
+  double sum = 0;
+  for (std::size_t k = 0; k < window_.size(); ++k)
+    sum += usableFeatures(fm_, window_[k].id, opt_.min_depth_m, opt_.max_depth_m, min_track);
+  return window_.size() > 0 ? sum / static_cast<double>(window_.size()) : 0.0;
+}
+
+double Estimator::windowSurvival() const {
+  double sum = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < window_.size(); ++k) {
+    auto it = survival_.find(window_[k].t_ns);
+    if (it != survival_.end() && it->second >= 0) sum += it->second, ++n;
+  }
+  return n > 0 ? sum / n : -1.0;
 }
 
 bool Estimator::tryWheelDynamic() {
@@ -223,10 +245,8 @@ bool Estimator::tryWheelDynamic() {
   const std::size_t n = window_.size();
   if (static_cast<int>(n) < opt_.init_wheel_min_frames) return false;
   // Feature availability: observations with a valid camera depth (RGB-D usable), mean per frame.
-  double feats = 0;
-  for (std::size_t k = 0; k < n; ++k)
-    feats += usableFeatures(fm_, window_[k].id, opt_.min_depth_m, opt_.max_depth_m);
-  feats /= static_cast<double>(n);
+  const double feats = meanUsable(1);
+  const double stable = meanUsable(3);  // the same, landmarks tracked over >= 3 window frames
   // Motion state: aggressive when the median angular rate over the window exceeds gamma (in
   // rad/s, not in GLRT units: blur and KLT failure depend on the physical rate, while the GLRT
   // scales with the IMU's noise and calls any turn "aggressive" on a precise IMU).
@@ -247,7 +267,9 @@ bool Estimator::tryWheelDynamic() {
   const bool few = feats < opt_.init_wheel_max_features;
   const bool aggressive = std::max(gyr, gyr_recent) > opt_.init_aggressive_gyr_radps;
   const bool dark = n_lum > 0 && lum < opt_.init_dark_intensity;
-  if (!few && !aggressive && !dark && waited < opt_.init_wheel_timeout_s) return false;
+  const double survival = windowSurvival();
+  const bool unstable = survival >= 0 && survival < opt_.min_track_survival;
+  if (!few && !aggressive && !dark && !unstable && waited < opt_.init_wheel_timeout_s) return false;
   std::vector<WheelInitInterval> iv;
   for (std::size_t k = 1; k < n; ++k) iv.push_back({window_[k].imu_raw, window_[k].wheel_raw});
   WheelDynamicInitOptions wo;
@@ -268,8 +290,9 @@ bool Estimator::tryWheelDynamic() {
   initialized_ = true;
   emit(window_.back().t_ns, "initialized",
        {{"mode", "wheel_dynamic"}, {"time_s", toSec(window_.back().t_ns - init_start_ns_)},
-        {"reason", aggressive ? "aggressive_motion" : few ? "few_features" : dark ? "dark_images" : "visual_timeout"},
-        {"mean_usable_features", feats}, {"gyr_median_radps", gyr}, {"gyr_recent_radps", gyr_recent},
+        {"reason", aggressive ? "aggressive_motion" : few ? "few_features" : dark ? "dark_images"
+                   : unstable ? "unstable_tracks" : "visual_timeout"},
+        {"mean_usable_features", feats}, {"track_survival", survival}, {"stable_usable", stable}, {"gyr_median_radps", gyr}, {"gyr_recent_radps", gyr_recent},
         {"mean_intensity", lum},
         {"distance_m", r.distance_m}, {"tilt_deg", r.tilt_deg}, {"gravity_norm", r.gravity_norm},
         {"bg", {r.bg.x(), r.bg.y(), r.bg.z()}}});

@@ -26,7 +26,7 @@ namespace {
   X(use_consistency_check) X(dynamic_reproj_px) X(dynamic_err3d_m) X(use_depth_validation)   \
   X(depth_agree_sigmas) X(depth_min_parallax_deg)                                            \
   X(use_wheel_dynamic_init) X(init_wheel_min_frames) X(init_wheel_max_features)              \
-  X(init_wheel_timeout_s) X(init_wheel_min_dist_m) X(init_aggressive_gyr_radps) X(init_aggressive_span_s) X(init_dark_intensity)
+  X(init_wheel_timeout_s) X(init_wheel_min_dist_m) X(init_aggressive_gyr_radps) X(init_aggressive_span_s) X(init_dark_intensity) X(min_track_survival)
 
 nlohmann::json trackerJson(const TrackerOptions& t) {
   nlohmann::json j;
@@ -79,6 +79,7 @@ void validate(const EstimatorOptions& o) {
        "camera_lost_periods must be > 1, camera_gap_reset_s and imu_gap_max_s > 0");
   need(o.init_wheel_min_frames >= 3 && o.init_wheel_min_frames <= o.window_size + 1,
        "init_wheel_min_frames must be in [3, window_size + 1]");
+  need(o.min_track_survival >= 0 && o.min_track_survival <= 1, "min_track_survival must be in [0, 1]");
 }
 
 EstimatorOptions parseEstimatorOptions(const YAML::Node& root, const std::string& file) {

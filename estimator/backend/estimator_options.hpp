@@ -142,6 +142,12 @@ struct EstimatorOptions {
   // Dark images -> wheel-dynamic init: mean gray level (0-255) over the window below this.
   // Measured: lit office 104-111, hall 85-89, lights at 3 % (darkroom2) 13.8, covered lens 2.9.
   double init_dark_intensity = 30.0;
+  // Track survival: of the tracks KLT follows into a frame, the share that pass flow-back and
+  // RANSAC, averaged over the window. Below this the view is image noise (a textureless wall's
+  // corners die within a frame or two): wheel-dynamic init, and no visual landmark in the solve
+  // until it rises again (visual_unreliable_start / _end events). 0 disables both.
+  // Measured at init: textured views 0.80-0.97, wall2 (plain walls) 0.51, hall1 full 0.56.
+  double min_track_survival = 0.65;
   // --- front-end ---
   TrackerOptions tracker;
   // --- GNSS fusion (estimator/gnss_fusion), YAML map `gnss` ---

@@ -114,7 +114,8 @@ bool Estimator::tryVisual() {
   initialized_ = true;
   emit(window_.back().t_ns, "initialized",
        {{"mode", "visual"}, {"time_s", toSec(window_.back().t_ns - init_start_ns_)},
-        {"gravity_raw", r.gravity_norm_raw}});
+        {"gravity_raw", r.gravity_norm_raw}, {"track_survival", windowSurvival()},
+        {"mean_usable_features", meanUsable(1)}, {"stable_usable", meanUsable(3)}});
   return true;
 }
 
@@ -141,9 +142,20 @@ void Estimator::alignWorld() {
   fm_.initDepths(window_.cameraPoses(calib_.T_i_c));
 }
 
+void Estimator::noteVisualReliability() {
+  const double s = windowSurvival();
+  const bool low = opt_.min_track_survival > 0 && s >= 0 && s < opt_.min_track_survival;
+  if (low == visual_unreliable_) return;
+  visual_unreliable_ = low;
+  emit(window_.back().t_ns, low ? "visual_unreliable_start" : "visual_unreliable_end",
+       {{"track_survival", s}, {"threshold", opt_.min_track_survival}});
+}
+
 double Estimator::optimize() {
   const auto t0 = std::chrono::steady_clock::now();
-  last_landmarks_ = selectLandmarks(fm_, opt_.max_landmarks, opt_.min_obs_for_landmark);
+  noteVisualReliability();
+  last_landmarks_ = visual_unreliable_ ? std::vector<int>()
+                                       : selectLandmarks(fm_, opt_.max_landmarks, opt_.min_obs_for_landmark);
   for (FeatureVerdict& v : verdicts_)  // sorted ids: which judged landmarks enter this solve
     v.in_solve = v.in_solve || std::binary_search(last_landmarks_.begin(), last_landmarks_.end(), v.id);
   ceres::Problem problem;

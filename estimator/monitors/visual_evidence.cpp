@@ -33,11 +33,13 @@ ParallaxStats visualParallax(const FeatureManager& fm, FrameId a, FrameId b, dou
   return s;
 }
 
-int usableFeatures(const FeatureManager& fm, FrameId frame, double min_depth_m, double max_depth_m) {
+int usableFeatures(const FeatureManager& fm, FrameId frame, double min_depth_m, double max_depth_m,
+                   int min_track) {
   int n = 0;
   for (const auto& kv : fm.landmarks()) {
     const LandmarkObs* o = kv.second.find(frame);
-    if (o && inRange(o->depth_m, min_depth_m, max_depth_m)) ++n;
+    if (!o || !inRange(o->depth_m, min_depth_m, max_depth_m)) continue;
+    n += o - kv.second.obs.data() >= min_track - 1;  // obs sorted by frame: index = earlier views
   }
   return n;
 }

@@ -24,7 +24,9 @@ struct ParallaxStats {
 ParallaxStats visualParallax(const FeatureManager& fm, FrameId a, FrameId b, double min_depth_m,
                              double max_depth_m, double focal = 600.0);
 
-/// Observations of `frame` with a camera depth in [min_depth_m, max_depth_m].
-int usableFeatures(const FeatureManager& fm, FrameId frame, double min_depth_m, double max_depth_m);
+/// Observations of `frame` with a camera depth in [min_depth_m, max_depth_m] whose landmark was
+/// seen in at least min_track - 1 window frames before `frame` (1: every observation).
+int usableFeatures(const FeatureManager& fm, FrameId frame, double min_depth_m, double max_depth_m,
+                   int min_track = 1);
 
 }  // namespace gf

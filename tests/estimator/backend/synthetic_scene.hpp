@@ -34,6 +34,11 @@ struct SceneOptions {
                                       // before t0, accelerates over ramp_s after t1), s
   double wheel_fault_t0 = -1, wheel_fault_t1 = -1;  // wheel reports v + wheel_fault_mps
   double wheel_fault_mps = 0.0;       // (spinning / slipping wheels), m/s
+  // Tracks are image noise in [t0, t1) (a textureless wall): each tracked feature slides by a
+  // random step of junk_step_px per frame, and the tracker reports as many flow-back
+  // rejections as it kept tracks (survival 0.5).
+  double junk_t0 = -1, junk_t1 = -1;
+  double junk_step_px = 2.0;
   int n_points = 1500;
   int n_dynamic = 0;                 // extra points moving at dynamic_speed_mps (people)
   double dynamic_speed_mps = 1.0;    // along world y, m/s
@@ -167,13 +172,21 @@ class Scene {
     std::shuffle(fresh.begin(), fresh.end(), rng_);
     for (int k : fresh) if (keep.size() < 150) keep.insert(k);
     std::map<int, int> age;
+    const bool junk = t >= o_.junk_t0 && t < o_.junk_t1;
+    if (!junk) slide_.clear();
+    std::normal_distribution<double> nstep(0, o_.junk_step_px);
     for (int k : keep) {
       const Eigen::Vector3d P = T_c_w * pointAt(k, t);
       FeatureObs f;
       f.id = k;
       f.age = live_.count(k) ? live_[k] + 1 : 1;
       age[k] = f.age;
-      const double u = 600 * P.x() / P.z() + 319.5 + npx(rng_), v = 600 * P.y() / P.z() + 239.5 + npx(rng_);
+      auto it = slide_.emplace(k, Eigen::Vector2d::Zero()).first;  // new in the junk: zero
+      Eigen::Vector2d& s = it->second;
+      if (!junk || f.age == 1) s.setZero();
+      else s += Eigen::Vector2d(nstep(rng_), nstep(rng_));
+      const double u = 600 * P.x() / P.z() + 319.5 + npx(rng_) + s.x(),
+                   v = 600 * P.y() / P.z() + 239.5 + npx(rng_) + s.y();
       f.uv = cv::Point2f(static_cast<float>(u), static_cast<float>(v));
       f.xy1 = Eigen::Vector3d((u - 319.5) / 600, (v - 239.5) / 600, 1);
       f.depth_m = P.z() + nd(rng_);
@@ -181,6 +194,7 @@ class Scene {
       ff.features.push_back(f);
     }
     live_ = age;
+    if (junk) ff.n_rejected_flowback = ff.n_tracked;
     return ff;
   }
 
@@ -210,6 +224,7 @@ class Scene {
   std::mt19937_64 rng_;
   std::vector<Eigen::Vector3d> pts_;
   std::map<int, int> live_;  // id -> age of the previous frame's features
+  std::map<int, Eigen::Vector2d> slide_;  // junk tracks: accumulated image offset, px
 };
 
 /// ATE RMSE (m) of an estimated T_w_b trajectory vs the scene truth, after SE(3) Umeyama.

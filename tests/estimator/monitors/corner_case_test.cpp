@@ -1,6 +1,6 @@
 // Corner-case handling of the real estimator on the synthetic scene: ZUPT on a parked robot
 // (also with spinning wheels), wheel-anomaly detection on slip, wheel-dynamic initialization in
-// darkness and wheel+IMU continuation through a feature blackout.
+// darkness, wheel+IMU continuation through a feature blackout, and noise tracks (track survival).
 #include <algorithm>
 #include <cstdio>
 
@@ -212,6 +212,56 @@ TEST(CornerCases, VerdictsSayWhichLandmarksEnteredTheSolve) {
   ASSERT_TRUE(est.initialized());
   EXPECT_GT(in_solve, 100);
   EXPECT_GT(removed, 0);
+}
+
+// A textureless view (#7, wall2): tracks of image noise. The tracker's flow-back keeps half of
+// them each frame; the survivors slide over the image.
+TEST(CornerCases, NoiseTracksGiveWheelDynamicInitAndNoLandmarks) {
+  test::SceneOptions so;
+  so.duration_s = 9.0;
+  so.junk_t0 = 0.0;  // noise from the start until 5 s, then a textured view
+  so.junk_t1 = 5.0;
+  EstimatorOptions o = testOptions();
+  o.min_track_survival = 0.65;
+  const RunResult r = runScene(so, o);
+  ASSERT_TRUE(r.initialized);
+  const auto init = ofType(r.events, "initialized");
+  ASSERT_FALSE(init.empty());
+  EXPECT_EQ(init[0].data["mode"], "wheel_dynamic");
+  EXPECT_EQ(init[0].data["reason"], "unstable_tracks");
+  EXPECT_NEAR(init[0].data["track_survival"].get<double>(), 0.5, 1e-9);
+  const auto start = ofType(r.events, "visual_unreliable_start"), end = ofType(r.events, "visual_unreliable_end");
+  ASSERT_EQ(start.size(), 1u);
+  ASSERT_EQ(end.size(), 1u);
+  EXPECT_LT(toSec(start[0].t_ns), 1.0);
+  EXPECT_GT(toSec(end[0].t_ns), 5.0);  // the window's mean needs a few clean frames
+  EXPECT_LT(toSec(end[0].t_ns), 6.0);
+  for (const Event& e : ofType(r.events, "solver")) {  // no landmark while unreliable
+    const double t = toSec(e.t_ns);
+    if (t > toSec(start[0].t_ns) && t < toSec(end[0].t_ns)) {
+      EXPECT_EQ(e.data["landmarks"], 0) << t;
+    }
+  }
+  EstimatorOptions o_off = testOptions();
+  o_off.min_track_survival = 0;
+  const RunResult off = runScene(so, o_off);
+  const auto init_off = ofType(off.events, "initialized");
+  ASSERT_FALSE(init_off.empty());
+  std::printf("noise tracks 0-5 s: ATE %.4f m with the survival test (init %s), %.4f m without (init %s)\n",
+              r.ate, init[0].data["mode"].get<std::string>().c_str(), off.ate,
+              init_off[0].data["mode"].get<std::string>().c_str());
+  EXPECT_EQ(init_off[0].data["mode"], "visual");
+  EXPECT_LT(r.ate, off.ate);
+}
+
+TEST(CornerCases, CleanTracksAreNeverUnreliable) {
+  EstimatorOptions o = testOptions();
+  o.min_track_survival = 0.65;
+  const RunResult r = runScene(test::SceneOptions{}, o);
+  EXPECT_TRUE(ofType(r.events, "visual_unreliable_start").empty());
+  const auto init = ofType(r.events, "initialized");
+  ASSERT_FALSE(init.empty());
+  EXPECT_EQ(init[0].data["mode"], "visual");
 }
 
 }  // namespace
