@@ -38,6 +38,11 @@ estimator:
   set: {gnss.enable: true, gnss.pr_sigma_m: 0.3, gnss.huber_pr: 1.5}
 checks:
   accuracy: {ate_rmse_max: 1.32, align: se3}
+  baselines: {must_beat: [spp_loose]}  # #8: better than a loosely-coupled SPP fusion
+  # #8: gnss_degraded within 2 s after entering the hall, gnss_recovered within 5 s after
+  # leaving it; "entering" = the first epoch at which at most 3 satellites at 30 deg or higher
+  # (the estimator's default mask) reach the antenna (sim truth).
+  gnss: {degraded_within_s: 2.0, recovered_within_s: 5.0, outage_min_elevation_deg: 30}
 # --quick (CI): 160x120 camera, first 45 s (through the door and into the hall).
 quick:
   duration: 45
