@@ -19,8 +19,9 @@ template <typename T>
 void wheelRelativePose(const T* pose_i, const T* pose_j, const Eigen::Vector3d& p_i_o, const Eigen::Quaterniond& q_i_o,
                        Eigen::Matrix<T, 3, 1>* p_oi_oj, Eigen::Quaternion<T>* q_oi_oj) {
   const PoseView<T> Ti(pose_i), Tj(pose_j);
-  const Eigen::Quaternion<T> qio = q_i_o.cast<T>();
-  const Eigen::Matrix<T, 3, 1> pio = p_i_o.cast<T>();
+  // References: cast<double>() returns the argument itself, cast<Jet>() a temporary (kept alive).
+  const Eigen::Quaternion<T>& qio = q_i_o.cast<T>();
+  const Eigen::Matrix<T, 3, 1>& pio = p_i_o.cast<T>();
   const Eigen::Quaternion<T> q_w_oi = Eigen::Quaternion<T>(Ti.q) * qio;
   const Eigen::Quaternion<T> q_w_oj = Eigen::Quaternion<T>(Tj.q) * qio;
   const Eigen::Matrix<T, 3, 1> p_w_oi = Eigen::Matrix<T, 3, 1>(Ti.p) + Eigen::Quaternion<T>(Ti.q) * pio;

@@ -272,6 +272,7 @@ void FeatureTracker::applyMaskAndDetect(const cv::Mat& gray, std::vector<Track>&
   const int want = opt_.max_features - res.n_tracked;
   if (want <= 0) return;  // note: maxCorners = 0 would mean "unlimited" in OpenCV
   std::vector<cv::Point2f> existing;
+  existing.reserve(tracks.size());
   for (const Track& t : tracks) existing.push_back(t.uv);
   const std::vector<cv::Point2f> corners =
       detectCorners(gray, mask, want, opt_, existing);

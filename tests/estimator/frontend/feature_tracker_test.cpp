@@ -252,6 +252,7 @@ TEST(FeatureTracker, ResetKeepsIdsUniqueAndDeterministic) {
   const cv::Mat canvas = test::texturedCanvas(4);
   auto runSeq = [&](FeatureTracker& tr) {
     std::vector<FrameFeatures> out;
+    out.reserve(4);
     for (int k = 0; k < 4; ++k)
       out.push_back(tr.track(frame(test::renderFrame(canvas, test::rotH(0.7 * k, 3.0 * k, -k)), TimeNs(k) * 66'000'000)));
     return out;
