@@ -168,6 +168,7 @@ class Estimator {
   bool initialized_ = false;
   MotionClassifierOptions motion_opt_;
   bool stationary_ = false;          // ZUPT state (after initialization)
+  TimeNs still_since_ns_ = -1;       // frame at which the current stationary period began
   int still_count_ = 0;              // consecutive intervals classified stationary
   FrameId next_id_ = 1;
   TimeNs init_start_ns_ = -1;        // time of the first frame since start / reset

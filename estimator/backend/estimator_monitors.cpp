@@ -20,16 +20,13 @@ void Estimator::dropWheel(Frame& f) {
 
 namespace {
 
-// Start of the monitors' horizon: the newest window frame at least horizon_s before the newest
-// one (the window may hold a long merged interval while parked: never more than 4 horizon_s
-// back, never the newest itself).
-std::size_t horizonFrame(const Window& w, double horizon_s) {
-  const std::size_t n = w.size();
-  std::size_t a = n - 2;
-  while (a >= 1 && toSec(w.back().t_ns - w[a].t_ns) < horizon_s &&
-         toSec(w.back().t_ns - w[a - 1].t_ns) <= 4 * horizon_s)
-    --a;
-  return a;
+// Start of the monitors' horizon (wheel_anomaly.hpp). While stationary it starts at the stop
+// (lowspeed quick: the braking velocity and parallax made a false carpet alarm 0.2 s into a
+// stop, 0.0284 m against 0.028 m, and ended the ZUPT).
+std::size_t horizonFrame(const Window& w, double horizon_s, TimeNs still_since) {
+  std::vector<TimeNs> t(w.size());
+  for (std::size_t k = 0; k < w.size(); ++k) t[k] = w[k].t_ns;
+  return horizonStart(t, horizon_s, still_since);
 }
 
 // Intervals a+1..n-1 of the anomaly horizon, oldest first. wheel_of(k) gives the wheel relative
@@ -81,10 +78,11 @@ void dropWheelOf(Frame& f) {
 // *stats (per-frame statistics) and, when flagged, *event. Returns whether it was flagged.
 template <class WheelOf>
 bool anomalyStep(Window& w, const EstimatorOptions& opt, const Eigen::Vector3d& g_w, const Pose& T_i_o,
-                 bool carpet_like, WheelOf wheel_of, nlohmann::json* stats, nlohmann::json* event) {
+                 std::size_t horizon, bool carpet_like, WheelOf wheel_of, nlohmann::json* stats,
+                 nlohmann::json* event) {
   const std::size_t n = w.size();
   std::vector<AnomalyInterval> iv;
-  const std::size_t a = horizonIntervals(w, horizonFrame(w, opt.wheel_anomaly_horizon_s), wheel_of, &iv);
+  const std::size_t a = horizonIntervals(w, horizon, wheel_of, &iv);
   if (iv.empty()) return false;
   const WheelAnomalyHorizonCheck h =
       checkWheelAnomalyHorizon(w[a].T_w_i().q, w[a].v(), g_w, iv, T_i_o, horizonOptions(opt, carpet_like));
@@ -129,14 +127,16 @@ void Estimator::monitorNewest() {
     return w != nullptr;
   };
   // Visual evidence over the monitors' horizon (slow drags move < 0.5 px per frame).
-  const Frame& h = window_[horizonFrame(window_, opt_.wheel_anomaly_horizon_s)];
+  const std::size_t hk = horizonFrame(window_, opt_.wheel_anomaly_horizon_s,
+                                      stationary_ && opt_.still_horizon ? still_since_ns_ : -1);
+  const Frame& h = window_[hk];
   const ParallaxStats par = visualParallax(fm_, h.id, j.id, opt_.min_depth_m, opt_.max_depth_m);
   // Vision sees motion while the wheels stand still: the carpet signature, checked tighter.
   const bool carpet_like = par.n >= motion_opt_.min_parallax_features &&
                            par.median_px >= motion_opt_.parallax_px &&
                            wheelDisplacement(j.wheel_raw) < motion_opt_.wheel_disp_m;
   const bool anomaly = opt_.use_wheel_anomaly && j.wheel && j.imu &&
-                       anomalyStep(window_, opt_, ctx_.g_w, calib_.T_i_o, carpet_like, wheel_of, &stats, &ev);
+                       anomalyStep(window_, opt_, ctx_.g_w, calib_.T_i_o, hk, carpet_like, wheel_of, &stats, &ev);
   if (anomaly) emit(j.t_ns, "wheel_anomaly", ev);
   if (!opt_.use_zupt) return;
   // A wheel flagged anomalous has no say in the stillness vote (ZUPT never overrides the
@@ -159,6 +159,7 @@ void Estimator::monitorNewest() {
   nlohmann::json d = m.toJson();
   if (state != stationary_) {
     stationary_ = state;
+    if (state) still_since_ns_ = j.t_ns;
     d["consecutive"] = still_count_;
     emit(j.t_ns, stationary_ ? "stationary_start" : "stationary_end", d);
   }

@@ -64,4 +64,13 @@ WheelAnomalyHorizonCheck checkWheelAnomalyHorizon(const Eigen::Quaterniond& q_w_
   return h;
 }
 
+std::size_t horizonStart(const std::vector<TimeNs>& t, double horizon_s, TimeNs still_since) {
+  const std::size_t n = t.size();
+  std::size_t a = n - 2;
+  while (a >= 1 && toSec(t.back() - t[a]) < horizon_s && toSec(t.back() - t[a - 1]) <= 4 * horizon_s &&
+         t[a - 1] >= still_since)
+    --a;
+  return a;
+}
+
 }  // namespace gf

@@ -12,6 +12,7 @@
 
 #include "estimator/preintegration/imu_preintegration.hpp"
 #include "estimator/preintegration/wheel_preintegration.hpp"
+#include "estimator/types/measurements.hpp"
 #include "estimator/types/pose.hpp"
 
 namespace gf {
@@ -73,5 +74,13 @@ WheelAnomalyHorizonCheck checkWheelAnomalyHorizon(const Eigen::Quaterniond& q_w_
                                                   const Eigen::Vector3d& v_w, const Eigen::Vector3d& g_w,
                                                   const std::vector<AnomalyInterval>& intervals,
                                                   const Pose& T_i_o, const WheelAnomalyHorizonOptions& o);
+
+/// First frame of the monitors' horizon, for frame times t (oldest first, at least 2): the
+/// newest frame at least horizon_s before the newest one, never more than 4 horizon_s back
+/// (the window may hold a long merged interval while parked), never the newest itself, and,
+/// with still_since >= 0 (the robot is stationary since then), never a frame before still_since:
+/// frames before the stop carry the velocity the estimate had while braking, and the parallax of
+/// the last metres driven.
+std::size_t horizonStart(const std::vector<TimeNs>& t, double horizon_s, TimeNs still_since = -1);
 
 }  // namespace gf

@@ -105,5 +105,22 @@ TEST(WheelAnomaly, HorizonFlagsADragThatNoSingleIntervalShows) {
   EXPECT_FALSE(c.anomaly);
 }
 
+TEST(WheelAnomaly, HorizonStartsAtTheStopWhileStationary) {
+  std::vector<TimeNs> t;  // 15 Hz frames over 2 s
+  for (int k = 0; k <= 30; ++k) t.push_back(toNs(k / 15.0));
+  // 0.5 s horizon: the newest frame at least 0.5 s back (t[22] = 1.467 s, 0.533 s before 2 s).
+  EXPECT_EQ(horizonStart(t, 0.5), 22u);
+  // Stationary since t[27]: the horizon starts there, not before it.
+  EXPECT_EQ(horizonStart(t, 0.5, t[27]), 27u);
+  // Stationary since before the horizon: unchanged.
+  EXPECT_EQ(horizonStart(t, 0.5, t[10]), 22u);
+  // Stationary since the previous frame: the newest interval alone, never the newest frame.
+  EXPECT_EQ(horizonStart(t, 0.5, t[29]), 29u);
+  EXPECT_EQ(horizonStart(t, 0.5, t[30]), 29u);
+  // A long merged interval while parked: never more than 4 horizons back.
+  const std::vector<TimeNs> merged{toNs(0.0), toNs(5.0), toNs(5.1)};
+  EXPECT_EQ(horizonStart(merged, 0.5), 1u);
+}
+
 }  // namespace
 }  // namespace gf
