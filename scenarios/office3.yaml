@@ -28,6 +28,9 @@ checks:
   accuracy: {ate_rmse_max: 0.10, ate_pct_max: 0.5, align: se3}
   init: {mode: visual, time_max_s: 1.5}
   baselines: {must_beat: [wheel_odometry, vio_no_wheel]}
+  # #7: wheel-anomaly false alarms on a normal drive (no fault: every frame is outside faults)
+  detections:
+    - {truth: wheel_invalid, event: wheel_anomaly, false_alarm_max: 0.02}
 # --quick (CI): 320x240 camera, first 20 s of the route; same bounds.
 quick:
   duration: 20
