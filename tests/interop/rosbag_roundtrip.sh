@@ -14,12 +14,16 @@ small=(--quick --set duration=8 --set sensors.camera.width=160 --set sensors.cam
 rosbag info "$work/office3.bag"
 /usr/bin/python3 "$here/check_bag.py" "$work/office3.bag" "$work/dataset"
 
-# The checks' verdict is the scenario tests' business; here only identity counts.
+# The checks' verdict is the scenario tests' business; here only identity counts. A bag has no
+# labels.csv, so the scenario's label-based detection checks (office3: wheel-anomaly false
+# alarms) would be an input error (exit 2): both replays drop them.
+nolabels=(--set 'checks.detections=[]')
 set +e
-"$gf" replay "$work/dataset" --scenario "$scenario" "${small[@]}" --quiet --no-baselines --out "$work/from_dataset"
+"$gf" replay "$work/dataset" --scenario "$scenario" "${small[@]}" "${nolabels[@]}" --quiet --no-baselines \
+     --out "$work/from_dataset"
 rc_ds=$?
 "$gf" replay-rosbag "$work/office3.bag" --calibration "$work/dataset/calibration.yaml" --scenario "$scenario" \
-     "${small[@]}" --quiet --no-baselines --out "$work/from_bag"
+     "${small[@]}" "${nolabels[@]}" --quiet --no-baselines --out "$work/from_bag"
 rc_bag=$?
 set -e
 [ "$rc_ds" -le 1 ] && [ "$rc_bag" = "$rc_ds" ] || { echo "dataset replay exit $rc_ds, bag replay exit $rc_bag"; exit 1; }
