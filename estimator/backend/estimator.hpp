@@ -124,8 +124,14 @@ class Estimator {
   // estimator_monitors.cpp
   bool tryWheelDynamic();
   void noteImage(const FrameFeatures& ff);  // image quality per frame (intensity, track survival)
-  double windowSurvival() const;
-  double meanUsable(int min_track) const;  // usable features per window frame (visual_evidence)  // mean track survival over the window's frames (-1: unknown)
+  struct ImageQuality {     // per image; < 0: unknown
+    double intensity = -1;  // mean gray level, 0-255
+    double survival = -1;   // share of the tracks KLT followed in that passed flow-back + RANSAC
+  };
+  // Mean of one per-image statistic over the window's frames, unknown ones skipped; -1: none.
+  double windowMean(double ImageQuality::*stat) const;
+  double windowSurvival() const { return windowMean(&ImageQuality::survival); }
+  double meanUsable(int min_track) const;  // usable features per window frame (visual_evidence)
   void monitorNewest();  // motion classifier, ZUPT flags, wheel anomaly of the newest interval
   void dropWheel(Frame& f);
   void rejectDynamic(const FrameFeatures& ff);  // consistency check, depth validation, "features" event
@@ -183,9 +189,8 @@ class Estimator {
   std::vector<FrameTiming> timings_;
   double build_ms_ = 0, marg_ms_ = 0;  // of the frame being processed
   std::unique_ptr<GnssFusion> gnss_;   // tightly-coupled GNSS (null when off)
-  std::map<TimeNs, double> intensity_; // mean gray level per image (last window), 0-255
+  std::map<TimeNs, ImageQuality> image_quality_;  // per image (last window)
   bool visual_unreliable_ = false;     // track survival below min_track_survival: no landmarks
-  std::map<TimeNs, double> survival_;  // share of the previous frame's tracks kept (-1: none)
   FallbackState fb_;                   // sensor outages and inconsistency checks
   std::vector<FeatureVerdict> verdicts_;  // rejectDynamic() of the newest checked frame
 };

@@ -214,14 +214,12 @@ void Estimator::rejectDynamic(const FrameFeatures& ff) {
 }
 
 void Estimator::noteImage(const FrameFeatures& ff) {
-  intensity_[ff.t_ns] = ff.mean_intensity;
   // Tracks KLT followed into this frame (not those lost or leaving the image): kept ones plus
   // those flow-back or RANSAC dropped.
   const int handed = ff.n_tracked + ff.n_rejected_flowback + ff.n_rejected_ransac;
-  survival_[ff.t_ns] = handed > 0 ? static_cast<double>(ff.n_tracked) / handed : -1.0;
+  image_quality_[ff.t_ns] = {ff.mean_intensity, handed > 0 ? static_cast<double>(ff.n_tracked) / handed : -1.0};
   const std::size_t keep = static_cast<std::size_t>(opt_.window_size) + 2;
-  while (intensity_.size() > keep) intensity_.erase(intensity_.begin());
-  while (survival_.size() > keep) survival_.erase(survival_.begin());
+  while (image_quality_.size() > keep) image_quality_.erase(image_quality_.begin());
 }
 
 double Estimator::meanUsable(int min_track) const {
@@ -231,12 +229,12 @@ double Estimator::meanUsable(int min_track) const {
   return window_.size() > 0 ? sum / static_cast<double>(window_.size()) : 0.0;
 }
 
-double Estimator::windowSurvival() const {
+double Estimator::windowMean(double ImageQuality::*stat) const {
   double sum = 0;
   int n = 0;
   for (std::size_t k = 0; k < window_.size(); ++k) {
-    auto it = survival_.find(window_[k].t_ns);
-    if (it != survival_.end() && it->second >= 0) sum += it->second, ++n;
+    auto it = image_quality_.find(window_[k].t_ns);
+    if (it != image_quality_.end() && it->second.*stat >= 0) sum += it->second.*stat, ++n;
   }
   return n > 0 ? sum / n : -1.0;
 }
@@ -247,7 +245,6 @@ bool Estimator::tryWheelDynamic() {
   if (static_cast<int>(n) < opt_.init_wheel_min_frames) return false;
   // Feature availability: observations with a valid camera depth (RGB-D usable), mean per frame.
   const double feats = meanUsable(1);
-  const double stable = meanUsable(3);  // the same, landmarks tracked over >= 3 window frames
   // Motion state: aggressive when the median angular rate over the window exceeds gamma (in
   // rad/s, not in GLRT units: blur and KLT failure depend on the physical rate, while the GLRT
   // scales with the IMU's noise and calls any turn "aggressive" on a precise IMU).
@@ -257,17 +254,11 @@ bool Estimator::tryWheelDynamic() {
   const double gyr_recent = medianGyro(window_, t_recent);
   if (gyr < 0) return false;
   // Darkness: mean gray level over the window's images (unknown without images: not dark).
-  double lum = 0;
-  int n_lum = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    auto it = intensity_.find(window_[k].t_ns);
-    if (it != intensity_.end() && it->second >= 0) lum += it->second, ++n_lum;
-  }
-  lum = n_lum > 0 ? lum / n_lum : -1;
+  const double lum = windowMean(&ImageQuality::intensity);
   const double waited = toSec(window_.back().t_ns - init_start_ns_);
   const bool few = feats < opt_.init_wheel_max_features;
   const bool aggressive = std::max(gyr, gyr_recent) > opt_.init_aggressive_gyr_radps;
-  const bool dark = n_lum > 0 && lum < opt_.init_dark_intensity;
+  const bool dark = lum >= 0 && lum < opt_.init_dark_intensity;
   const double survival = windowSurvival();
   const bool unstable = survival >= 0 && survival < opt_.min_track_survival;
   if (!few && !aggressive && !dark && !unstable && waited < opt_.init_wheel_timeout_s) return false;
@@ -293,7 +284,8 @@ bool Estimator::tryWheelDynamic() {
        {{"mode", "wheel_dynamic"}, {"time_s", toSec(window_.back().t_ns - init_start_ns_)},
         {"reason", aggressive ? "aggressive_motion" : few ? "few_features" : dark ? "dark_images"
                    : unstable ? "unstable_tracks" : "visual_timeout"},
-        {"mean_usable_features", feats}, {"track_survival", survival}, {"stable_usable", stable}, {"gyr_median_radps", gyr}, {"gyr_recent_radps", gyr_recent},
+        {"mean_usable_features", feats}, {"track_survival", survival},
+        {"stable_usable", meanUsable(3)},  // the same, landmarks tracked over >= 3 window frames {"gyr_median_radps", gyr}, {"gyr_recent_radps", gyr_recent},
         {"mean_intensity", lum},
         {"distance_m", r.distance_m}, {"tilt_deg", r.tilt_deg}, {"gravity_norm", r.gravity_norm},
         {"bg", {r.bg.x(), r.bg.y(), r.bg.z()}}});

@@ -78,9 +78,9 @@ void outageChecks(const GnssCheck& c, const nlohmann::json& o, const std::string
   }
   if (c.recovered_within_s < 0) return;
   const nlohmann::json v = at(o, {"exit_delay_max_s"});
-  const int open_end = at(counts, {"open_at_run_end"}).is_number() ? at(counts, {"open_at_run_end"}).get<int>() : 0;
-  const bool none_ended = v.is_null() && open_end > 0 && at(counts, {"not_recovered"}) == 0 &&
-                          at(counts, {"missed"}) == 0 && at(counts, {"graded"}) == open_end;
+  // No exit delay, yet an outage graded, none missed or unrecovered: the only one is still open.
+  const bool none_ended = v.is_null() && at(counts, {"open_at_run_end"}) == 1 &&
+                          at(counts, {"not_recovered"}) == 0 && at(counts, {"missed"}) == 0;
   if (none_ended) {  // every outage lasts to the run's end (a short run): nothing to recover from
     out.push_back({"gnss.recovered_within_s", v, c.recovered_within_s, true,
                    "not applicable: every outage lasts to the end of the run (" + why + ")"});

@@ -141,12 +141,12 @@ nlohmann::json errorGrowthMetrics(const std::vector<StampedPose>& truth, const s
 
 nlohmann::json gnssMetrics(const Scenario& s, const std::vector<Event>& events, const std::vector<StampedPose>& truth,
                            const std::vector<StampedPose>& est_enu, const NamedTrajectories& baselines) {
-  nlohmann::json out = lowSpeedGatingMetrics(events, truth, s.checks.gnss.lowspeed_mps);
-  out.update(nlosRejectionMetrics(events, s.sim.gnss.truth_log.get()));
   const GnssCheck& c = s.checks.gnss;
+  nlohmann::json out = lowSpeedGatingMetrics(events, truth, c.lowspeed_mps);
+  out.update(nlosRejectionMetrics(events, s.sim.gnss.truth_log.get()));
   out["outage"] = outageEventMetrics(events, s.sim.gnss.truth_log.get(),
                                      {c.outage_max_sats, c.outage_min_elevation_deg, c.outage_min_s});
-  std::vector<std::string> names = s.checks.gnss.drift_must_beat;
+  std::vector<std::string> names = c.drift_must_beat;
   if (std::find(names.begin(), names.end(), "no_gnss") == names.end()) names.push_back("no_gnss");
   const auto named = [&](const std::vector<std::string>& keep) {  // the baselines listed in keep
     NamedTrajectories sel;
@@ -155,9 +155,9 @@ nlohmann::json gnssMetrics(const Scenario& s, const std::vector<Event>& events, 
     return sel;
   };
   out["enu_drift"] = enuDriftMetrics(truth, est_enu, named(names));
-  if (s.checks.gnss.growth_t0_s >= 0)
-    out["growth"] = errorGrowthMetrics(truth, est_enu, named(s.checks.gnss.growth_must_beat),
-                                       s.checks.gnss.growth_t0_s, s.checks.gnss.growth_t1_s);
+  if (c.growth_t0_s >= 0)
+    out["growth"] = errorGrowthMetrics(truth, est_enu, named(c.growth_must_beat),
+                                       c.growth_t0_s, c.growth_t1_s);
   return out;
 }
 

@@ -74,9 +74,10 @@ struct OutageTruth {
 
 /// Outage events vs the sim's truth: an outage is a run of epochs at which at most max_sats
 /// tracked satellites at min_elevation_deg or higher reach the antenna (LOS or NLOS); those
-/// shorter than min_outage_s are counted but not graded. For each graded outage, entry delay = its gnss_degraded event (the
-/// first after the previous outage, up to this one's end) - its first epoch, exit delay = the
-/// next gnss_recovered - the first epoch with enough satellites again. {"entry_delay_max_s",
+/// shorter than min_outage_s are counted but not graded. For each graded outage, entry delay =
+/// its gnss_degraded event (the first after the previous outage, up to this one's end) - its
+/// first epoch, exit delay = the next gnss_recovered - the first epoch with enough satellites
+/// again. {"entry_delay_max_s",
 /// "exit_delay_max_s" (null when nothing to grade or an event is missing), "outages",
 /// "counts"}; log null or empty: null values with "error".
 nlohmann::json outageEventMetrics(const std::vector<Event>& events, const sim::GnssTruthLog* log,

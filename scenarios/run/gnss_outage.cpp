@@ -14,7 +14,6 @@ namespace {
 struct Outage {
   TimeNs start = 0;                 // first epoch with too few satellites
   std::optional<TimeNs> end;        // first epoch with enough again (none: lasts to the run's end)
-  TimeNs last = 0;                  // last epoch of the outage
 };
 
 int signalsReaching(const sim::GnssEpochTruth& ep, double min_el_rad) {
@@ -29,8 +28,7 @@ std::vector<Outage> truthOutages(const sim::GnssTruthLog& log, const OutageTruth
   const double min_el = o.min_elevation_deg * M_PI / 180.0;
   for (const auto& ep : log.epochs) {
     const bool low = signalsReaching(ep, min_el) <= o.max_sats;
-    if (low && !in) out.push_back({ep.t_ns, std::nullopt, ep.t_ns});
-    if (low) out.back().last = ep.t_ns;
+    if (low && !in) out.push_back({ep.t_ns, std::nullopt});
     if (!low && in) out.back().end = ep.t_ns;
     in = low;
   }
