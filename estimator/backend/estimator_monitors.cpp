@@ -177,6 +177,8 @@ void Estimator::rejectDynamic(const FrameFeatures& ff) {
   if (opt_.use_consistency_check) {
     ConsistencyOptions co;
     co.reproj_px = opt_.dynamic_reproj_px;
+    co.median_k = opt_.dynamic_median_k;
+    co.reproj_min_px = opt_.dynamic_reproj_min_px;
     co.err3d_m = opt_.dynamic_err3d_m;
     co.min_depth_m = opt_.min_depth_m;
     co.max_depth_m = opt_.max_depth_m;
@@ -193,7 +195,8 @@ void Estimator::rejectDynamic(const FrameFeatures& ff) {
   verdicts_ = consistencyVerdicts(fm_, r, window_.back().id, frame_t);
   for (int id : r.dynamic) fm_.landmarks().erase(id);
   const int n_dynamic = static_cast<int>(r.dynamic.size()), checked = r.checked;
-  const double max_px = r.max_reproj_px;
+  const double max_px = r.max_reproj_px, median_px = r.median_reproj_px;
+  const double thr_px = r.checked > 0 ? r.threshold_px : opt_.dynamic_reproj_px;
   DepthValidationResult dv;
   if (opt_.use_depth_validation && opt_.use_depth) {
     DepthValidationOptions o;
@@ -208,7 +211,7 @@ void Estimator::rejectDynamic(const FrameFeatures& ff) {
   emit(ff.t_ns, "features",
        {{"tracked", ff.n_tracked}, {"new", ff.n_new}, {"rejected_flowback", ff.n_rejected_flowback},
         {"rejected_ransac", ff.n_rejected_ransac}, {"rejected_dynamic", n_dynamic},
-        {"checked", checked}, {"max_reproj_px", max_px}, {"threshold_px", opt_.dynamic_reproj_px},
+        {"checked", checked}, {"max_reproj_px", max_px}, {"median_reproj_px", median_px}, {"threshold_px", thr_px},
         {"depth_validated", dv.validated}, {"depth_disagreed", dv.disagreed},
         {"depth_out_of_range", dv.out_of_range}});
 }

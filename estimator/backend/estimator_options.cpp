@@ -23,7 +23,7 @@ namespace {
   X(imu_gap_max_s) X(tip_over_deg) X(use_zupt) X(still_horizon) X(zupt_glrt_threshold)                \
   X(zupt_wheel_disp_m) X(zupt_parallax_px) X(zupt_min_frames) X(zupt_vel_sigma) X(zupt_pos_sigma)               \
   X(zupt_rot_sigma) X(use_wheel_anomaly) X(wheel_anomaly_m) X(wheel_anomaly_ref_dt_s) X(wheel_anomaly_horizon_s) X(wheel_anomaly_excess_mps) X(wheel_anomaly_excess_still_mps) X(wheel_anomaly_min_last_m)        \
-  X(use_consistency_check) X(dynamic_reproj_px) X(dynamic_err3d_m) X(use_depth_validation)   \
+  X(use_consistency_check) X(dynamic_reproj_px) X(dynamic_median_k) X(dynamic_reproj_min_px) X(dynamic_err3d_m) X(use_depth_validation)   \
   X(depth_agree_sigmas) X(depth_min_parallax_deg)                                            \
   X(use_wheel_dynamic_init) X(init_wheel_min_frames) X(init_wheel_max_features)              \
   X(init_wheel_timeout_s) X(init_wheel_min_dist_m) X(init_aggressive_gyr_radps) X(init_aggressive_span_s) X(init_dark_intensity) X(min_track_survival)
@@ -72,6 +72,7 @@ void validate(const EstimatorOptions& o) {
   need(o.zupt_vel_sigma > 0 && o.zupt_pos_sigma > 0 && o.zupt_rot_sigma > 0,
        "zupt sigmas must be > 0");
   need(o.dynamic_reproj_px > 0 && o.dynamic_err3d_m > 0, "dynamic thresholds must be > 0");
+  need(o.dynamic_median_k >= 0 && o.dynamic_reproj_min_px > 0, "dynamic_median_k must be >= 0, dynamic_reproj_min_px > 0");
   need(o.wheel_anomaly_m > 0 && o.wheel_anomaly_ref_dt_s > 0, "wheel anomaly options must be > 0");
   need(o.fail_max_speed_mps > 0 && o.fail_wheel_excess_mps > 0 && o.fail_wheel_excess_s > 0,
        "fail_max_speed_mps, fail_wheel_excess_mps and fail_wheel_excess_s must be > 0");

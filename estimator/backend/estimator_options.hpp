@@ -125,6 +125,8 @@ struct EstimatorOptions {
   // Moving-consistency check: landmarks whose predicted observations disagree -> dynamic.
   bool use_consistency_check = true;
   double dynamic_reproj_px = 10.0;     // mean reprojection residual, px at focal 600 (issue #7: ~10)
+  double dynamic_median_k = 6.0;       // > 0: bound = k * median residual of the check, within
+  double dynamic_reproj_min_px = 6.0;  // [dynamic_reproj_min_px, dynamic_reproj_px]; 0 = fixed
   double dynamic_err3d_m = 2.0;        // mean 3-D error of the depth back-projections, m
   // Depth validation: camera depth = triangulated depth (within sigmas) -> inverse depth fixed.
   bool use_depth_validation = true;

@@ -59,6 +59,12 @@ bool referencePoint(const FeatureManager& fm, const Landmark& l, const CameraPos
 ConsistencyResult checkConsistency(const FeatureManager& fm, const CameraPoses& T_w_c,
                                    const ConsistencyOptions& o) {
   ConsistencyResult r;
+  struct Judged {
+    int id;
+    double reproj;
+    bool far3d;
+  };
+  std::vector<Judged> judged;
   for (const auto& kv : fm.landmarks()) {
     const Landmark& l = kv.second;
     if (static_cast<int>(l.obs.size()) < std::max(2, o.min_obs)) continue;
@@ -67,12 +73,23 @@ ConsistencyResult checkConsistency(const FeatureManager& fm, const CameraPoses& 
     if (!referencePoint(fm, l, T_w_c, o, &P_w, &ref)) continue;
     const ObsErrors e = errorsAgainst(l, T_w_c, P_w, ref, o);
     if (e.n == 0 || e.n + 1 < o.min_obs) continue;
-    ++r.checked;
-    r.judged.push_back(l.id);
-    const double reproj = e.reproj / e.n;
-    r.max_reproj_px = std::max(r.max_reproj_px, reproj);
-    const bool far3d = e.n3d > 0 && e.err3d / e.n3d > o.err3d_m;
-    if (reproj > o.reproj_px || far3d) r.dynamic.push_back(l.id);
+    judged.push_back({l.id, e.reproj / e.n, e.n3d > 0 && e.err3d / e.n3d > o.err3d_m});
+  }
+  r.checked = static_cast<int>(judged.size());
+  r.threshold_px = o.reproj_px;
+  if (!judged.empty()) {
+    std::vector<double> res;
+    for (const Judged& j : judged) res.push_back(j.reproj);
+    auto mid = res.begin() + static_cast<std::ptrdiff_t>(res.size() / 2);
+    std::nth_element(res.begin(), mid, res.end());
+    r.median_reproj_px = *mid;
+    if (o.median_k > 0)
+      r.threshold_px = std::clamp(o.median_k * r.median_reproj_px, std::min(o.reproj_min_px, o.reproj_px), o.reproj_px);
+  }
+  for (const Judged& j : judged) {
+    r.judged.push_back(j.id);
+    r.max_reproj_px = std::max(r.max_reproj_px, j.reproj);
+    if (j.reproj > r.threshold_px || j.far3d) r.dynamic.push_back(j.id);
   }
   return r;
 }

@@ -49,5 +49,61 @@ TEST(ConsistencyCheck, UninitialisedLandmarkIsJudgedFromItsDepthReading) {
   EXPECT_EQ(checkConsistency(no_depth, T, o).checked, 0);
 }
 
+// Landmark `id`: a static point seen by camera 2 with depth and by camera 1 (no depth) off by
+// `px` pixels at focal 600, the residual the check measures.
+void addOffsetLandmark(FeatureManager* fm, const CameraPoses& T, int id, double px) {
+  const Eigen::Vector3d P(0.1 * id - 1.0, 0.05 * id, 4.0);
+  Landmark l;
+  l.id = id;
+  LandmarkObs a, b;
+  a.frame = 1;
+  a.xy1 = P / P.z() + Eigen::Vector3d(px / 600.0, 0, 0);
+  const Eigen::Vector3d Pc = T.at(2).inverse() * P;
+  b.frame = 2;
+  b.xy1 = Pc / Pc.z();
+  b.depth_m = Pc.z();
+  l.obs = {a, b};
+  fm->landmarks()[id] = l;
+}
+
+TEST(ConsistencyCheck, RelativeBoundFollowsTheMedianResidualWithinItsClamp) {
+  CameraPoses T;
+  T[1] = Pose();
+  T[2] = Pose(Eigen::Quaterniond::Identity(), Eigen::Vector3d(0.5, 0, 0));
+  ConsistencyOptions o;
+  o.min_obs = 2;
+  o.judge_uninitialised = true;
+  o.reproj_px = 10.0;
+  o.reproj_min_px = 6.0;
+  for (const double common : {1.0, 2.0}) {
+    FeatureManager fm{FeatureManagerOptions{}};
+    for (int id = 0; id < 9; ++id) addOffsetLandmark(&fm, T, id, common);
+    addOffsetLandmark(&fm, T, 9, 7.0);  // a slow walker: 7 px off
+    o.median_k = 0;  // fixed bound: 7 px passes
+    ConsistencyResult r = checkConsistency(fm, T, o);
+    EXPECT_TRUE(r.dynamic.empty());
+    EXPECT_DOUBLE_EQ(r.threshold_px, 10.0);
+    o.median_k = 6.0;
+    r = checkConsistency(fm, T, o);
+    EXPECT_NEAR(r.median_reproj_px, common, 1e-6);
+    if (common == 1.0) {  // 6 x 1 px = 6 px: the walker stands out
+      EXPECT_NEAR(r.threshold_px, 6.0, 1e-6);
+      ASSERT_EQ(r.dynamic.size(), 1u);
+      EXPECT_EQ(r.dynamic[0], 9);
+    } else {  // 6 x 2 px = 12 px, clamped to 10 px: a common 2 px error keeps the fixed bound
+      EXPECT_NEAR(r.threshold_px, 10.0, 1e-6);
+      EXPECT_TRUE(r.dynamic.empty());
+    }
+  }
+  // the lower clamp: a perfect prediction (median 0) does not make the bound 0
+  FeatureManager fm{FeatureManagerOptions{}};
+  for (int id = 0; id < 9; ++id) addOffsetLandmark(&fm, T, id, 0.0);
+  addOffsetLandmark(&fm, T, 9, 3.0);
+  o.median_k = 6.0;
+  const ConsistencyResult r = checkConsistency(fm, T, o);
+  EXPECT_NEAR(r.threshold_px, 6.0, 1e-6);
+  EXPECT_TRUE(r.dynamic.empty());
+}
+
 }  // namespace
 }  // namespace gf
