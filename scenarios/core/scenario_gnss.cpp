@@ -52,6 +52,9 @@ void parseGnss(StrictMap m, sim::GnssSimConfig& g) {
   m.getInRange("nlos_delay_mean_m", g.nlos_delay_mean_m, 0, 1000);
   m.getInRange("nlos_delay_min_m", g.nlos_delay_min_m, 0, 1000);
   m.getInRange("iono_scale", g.iono_scale, 0, 10);
+  m.getInRange("multipath_sigma0_m", g.multipath_sigma0_m, 0, 100);
+  m.getInRange("multipath_corr_dist_m", g.multipath_corr_dist_m, 1e-3, 1000);
+  m.getInRange("multipath_static_tau_s", g.multipath_static_tau_s, 1e-3, 1e6);
   if (m.has("origin")) parseOrigin(m.child("origin"), g);
   m.finish();
   if (g.constellation == "nominal" && !(g.start_gps_s > 0))

@@ -53,7 +53,7 @@ void writeGnssSatellitesCsv(const std::string& path, const GnssTruthLog& log) {
         o << e.t_ns << ',' << weekTow(e.gps_time_s) << ',' << satId(s.sys, s.prn) << ','
           << fixed(s.el_rad * 180 / M_PI, 3) << ',' << fixed(s.az_rad * 180 / M_PI, 3) << ','
           << signalPathName(s.path) << ',' << (s.tracked ? 1 : 0) << ','
-          << fixed(s.extra_delay_m, 3) << '\n';
+          << fixed(s.extra_delay_m, 3) << ',' << fixed(s.multipath_m, 3) << '\n';
   });
 }
 

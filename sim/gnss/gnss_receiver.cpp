@@ -45,8 +45,10 @@ double navMidTime(const gnss::NavData& nav) {
 }
 
 GnssReceiver::GnssReceiver(const GnssSimConfig& cfg, gnss::NavData nav, std::uint64_t seed)
-    : cfg_(cfg), nav_(std::move(nav)), rng_(seed), clock_(cfg_, rng_) {
+    : cfg_(cfg), nav_(std::move(nav)), rng_(seed), clock_(cfg_, rng_), mp_rng_(seed ^ 0x6d756c7469706174ULL) {
   if (!(cfg_.rate_hz > 0)) throw std::runtime_error("gnss: rate_hz must be > 0");
+  if (cfg_.multipath_sigma0_m > 0 && !(cfg_.multipath_corr_dist_m > 0 && cfg_.multipath_static_tau_s > 0))
+    throw std::runtime_error("gnss: multipath_corr_dist_m and multipath_static_tau_s must be > 0");
   const auto systems = parseSystems(cfg_.systems);
   for (const auto& e : nav_.kepler)
     if (std::find(systems.begin(), systems.end(), e.sys) != systems.end())
@@ -86,6 +88,18 @@ GnssReceiver::Geometry GnssReceiver::geometry(const gnss::KeplerEphemeris& eph, 
 double GnssReceiver::signalNoise(double el, double cn0, double sigma0) {
   const double weak = std::pow(10.0, std::max(0.0, cfg_.cn0_ref_dbhz - cn0) / 20.0);
   return sigma0 / std::max(std::sin(el), 0.05) * weak;
+}
+
+// Code multipath of one satellite this epoch (Gauss-Markov, correlation mp_corr_), m.
+double GnssReceiver::multipath(const std::pair<GnssSystem, int>& key, double el) {
+  if (!(cfg_.multipath_sigma0_m > 0)) return 0.0;
+  std::normal_distribution<double> n(0.0, 1.0);
+  auto it = multipath_.find(key);
+  if (it == multipath_.end())
+    it = multipath_.emplace(key, n(mp_rng_)).first;  // (re)acquired: a new reflection geometry
+  else
+    it->second = mp_corr_ * it->second + std::sqrt(1.0 - mp_corr_ * mp_corr_) * n(mp_rng_);
+  return cfg_.multipath_sigma0_m / std::max(std::sin(el), 0.05) * it->second;
 }
 
 // One satellite: false when it is not tracked (below the mask, blocked or too weak).
@@ -128,12 +142,14 @@ bool GnssReceiver::observeSat(const gnss::KeplerEphemeris& eph, double t_true, c
   st.sat_clock_m = kC * g.sat_clock_s;
   const double sigma = signalNoise(ae.el_rad, cn0, cfg_.pr_sigma0_m);
   st.noise_m = sigma * n(rng_);
+  st.multipath_m = multipath(key, ae.el_rad);
   o.sys = eph.sys;
   o.prn = eph.prn;
   o.frequency_hz = f;
   o.cn0_dbhz = std::round(cn0 * 4.0) / 4.0;  // receivers report 0.25 dB-Hz steps
   o.pseudorange_m = g.range_m + kC * (clock_.biasS() + isb_s_[eph.sys]) - st.sat_clock_m +
-                    st.iono_m + st.tropo_m + st.extra_delay_m + st.noise_m;
+                    st.iono_m + st.tropo_m + st.extra_delay_m + st.noise_m +
+                    st.multipath_m;
   o.pr_std_m = sigma;
   // Range rate by central difference of the exact range model (includes the Sagnac rate).
   const double h = 0.05;
@@ -151,12 +167,16 @@ bool GnssReceiver::observeSat(const gnss::KeplerEphemeris& eph, double t_true, c
 GnssEpoch GnssReceiver::observe(TimeNs t_ns, const Eigen::Vector3d& p_w, const Eigen::Vector3d& v_w,
                                 const SkyFn& sky, GnssEpochTruth* truth) {
   if (last_t_ns_ >= 0) clock_.step(toSec(t_ns - last_t_ns_), rng_);
+  const Eigen::Vector3d rx = origin_ecef_ + R_ecef_enu_ * p_w;
+  if (last_t_ns_ >= 0 && cfg_.multipath_sigma0_m > 0)  // decorrelation by travel and by time
+    mp_corr_ = std::exp(-(rx - last_rx_).norm() / cfg_.multipath_corr_dist_m -
+                        toSec(t_ns - last_t_ns_) / cfg_.multipath_static_tau_s);
+  last_rx_ = rx;
   last_t_ns_ = t_ns;
   GnssEpoch e;
   e.t_ns = t_ns;
   e.gps_time_s = start_gps_s_ + toSec(t_ns);
   const double t_true = e.gps_time_s - clock_.biasS();
-  const Eigen::Vector3d rx = origin_ecef_ + R_ecef_enu_ * p_w;
   const Eigen::Vector3d vx = R_ecef_enu_ * v_w;
   GnssEpochTruth tr;
   std::map<std::pair<GnssSystem, int>, int> lock;
@@ -170,7 +190,10 @@ GnssEpoch GnssReceiver::observe(TimeNs t_ns, const Eigen::Vector3d& p_w, const E
     const bool ok = observeSat(*eph, t_true, rx, vx, sky, o, st);
     if (st.el_rad >= cfg_.elevation_mask_deg * kDeg) tr.sats.push_back(st);
     if (st.path != SignalPath::NLOS) nlos_delay_.erase({sys, prn});
-    if (!ok) continue;
+    if (!ok) {
+      multipath_.erase({sys, prn});
+      continue;
+    }
     const auto it = lock_.find({sys, prn});
     o.lock_count = it == lock_.end() ? 1 : it->second + 1;
     lock[{sys, prn}] = o.lock_count;

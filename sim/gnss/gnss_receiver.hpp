@@ -64,6 +64,7 @@ class GnssReceiver {
                   const Eigen::Vector3d& vx, const SkyFn& sky, GnssObservation& o,
                   GnssSatTruth& st);
   double signalNoise(double el, double cn0, double sigma0);
+  double multipath(const std::pair<GnssSystem, int>& key, double el);
 
   GnssSimConfig cfg_;
   gnss::NavData nav_;
@@ -77,6 +78,12 @@ class GnssReceiver {
   std::map<GnssSystem, double> isb_s_;         // inter-system bias, s
   std::map<std::pair<GnssSystem, int>, int> lock_;       // consecutive tracked epochs
   std::map<std::pair<GnssSystem, int>, double> nlos_delay_;  // current NLOS delay per sat, m
+  // Multipath: its own random stream (the other draws do not move when it is switched), the
+  // unit-variance Gauss-Markov state per tracked satellite, and the correlation of this epoch.
+  std::mt19937_64 mp_rng_;
+  std::map<std::pair<GnssSystem, int>, double> multipath_;
+  double mp_corr_ = 0;
+  Eigen::Vector3d last_rx_ = Eigen::Vector3d::Zero();
   std::set<const gnss::KeplerEphemeris*> used_;
   TimeNs last_t_ns_ = -1;
 };

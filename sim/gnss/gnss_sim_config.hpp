@@ -31,6 +31,16 @@ struct GnssSimConfig {
   double cn0_noise_db = 1.0;          // C/N0 jitter std, dB
   double cn0_ref_dbhz = 45.0;         // below this the noise std grows as 10^((ref-cn0)/20)
   double cn0_min_dbhz = 20.0;         // tracking threshold: weaker signals are lost
+  // Code multipath of the direct signal: per satellite a first-order Gauss-Markov error of std
+  // multipath_sigma0_m / sin(el) that decorrelates with the distance the antenna moves
+  // (multipath_corr_dist_m, the reflection geometry changes within a few carrier wavelengths of
+  // path difference) and, standing still, only with the satellite's motion
+  // (multipath_static_tau_s). So a parked receiver sees a near-constant bias per satellite that
+  // averaging does not remove; a moving one sees it close to white. 0 = off (the default: the
+  // scenarios' bounds were measured without it); 0.3-0.5 m is typical of a low-cost patch antenna.
+  double multipath_sigma0_m = 0;       // m at zenith
+  double multipath_corr_dist_m = 0.5;  // m of antenna travel
+  double multipath_static_tau_s = 60;  // s, correlation time standing still
   // NLOS material (ray crosses a geom whose name or material name starts with a prefix).
   std::vector<std::string> nlos_prefixes = {"nlos", "tree_crown", "canopy", "glass"};
   double nlos_attenuation_db = 10.0;  // C/N0 loss per NLOS geom crossed, dB

@@ -27,6 +27,7 @@ struct GnssSatTruth {
   double sat_clock_m = 0;         // c * (sat clock - group delay) applied, m
   double iono_m = 0, tropo_m = 0; // applied delays, m
   double noise_m = 0;             // pseudorange noise drawn, m
+  double multipath_m = 0;         // code multipath error of the direct signal, m
 };
 
 /// One receiver epoch.

@@ -97,6 +97,23 @@ TEST_F(ScenarioFile, SetOverridesAnyKey) {
   EXPECT_EQ(s.sim.seed, 9u);
 }
 
+TEST_F(ScenarioFile, GnssMultipathKeysAreReadAndRangeChecked) {
+  const Scenario s = loadScenario(write(kValid), false,
+                                  {"sensors.gnss.multipath_sigma0_m=0.4", "sensors.gnss.multipath_corr_dist_m=0.8",
+                                   "sensors.gnss.multipath_static_tau_s=120"});
+  EXPECT_DOUBLE_EQ(s.sim.gnss.multipath_sigma0_m, 0.4);
+  EXPECT_DOUBLE_EQ(s.sim.gnss.multipath_corr_dist_m, 0.8);
+  EXPECT_DOUBLE_EQ(s.sim.gnss.multipath_static_tau_s, 120.0);
+  EXPECT_DOUBLE_EQ(loadScenario(write(kValid)).sim.gnss.multipath_sigma0_m, 0.0);  // off by default
+  std::string e;
+  try {
+    loadScenario(write(kValid), false, {"sensors.gnss.multipath_corr_dist_m=0"});
+  } catch (const std::exception& x) {
+    e = x.what();
+  }
+  EXPECT_NE(e.find("sensors.gnss.multipath_corr_dist_m"), std::string::npos) << e;
+}
+
 TEST_F(ScenarioFile, UnknownKeyNamesFileLineAndKey) {
   const std::string e = error(replaced(kValid, "  imu: {rate_hz: 400}", "  imu: {rate_hz: 400, bogus: 1}"));
   EXPECT_NE(e.find(path_ + ":13:"), std::string::npos) << e;  // the imu line

@@ -1,6 +1,8 @@
 // Simulated GNSS receiver: measurement model against independent recomputation with the
 // estimator's GNSS library, sky blockage/NLOS, determinism, SPP consistency, nominal sky.
 #include <cmath>
+#include <map>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -150,6 +152,59 @@ TEST(GnssReceiver, NoiseGrowsTowardsTheHorizon) {
   ASSERT_LT(hi_std, 1e9);
   EXPECT_GT(lo_std, 2.0 * hi_std);
   EXPECT_LT(lo_cn0, hi_cn0 - 5.0);
+}
+
+// Code multipath: lag-1 correlation and std of multipath_m / (sigma0 / sin el) over the
+// satellites tracked at every epoch, for an antenna moving at `speed` (1 Hz epochs).
+struct MultipathStats {
+  double corr = 0, std = 0;
+};
+MultipathStats multipathStats(double speed) {
+  GnssSimConfig g = noiseFreeGnss();
+  g.multipath_sigma0_m = 0.4;
+  GnssReceiver rx = makeReceiver(g, 3);
+  std::map<int, std::vector<double>> unit;  // per GPS PRN
+  for (int k = 0; k < 120; ++k) {
+    GnssEpochTruth tr;
+    const Eigen::Vector3d v(speed, 0, 0);
+    rx.observe(k * 1000000000LL, v * k, v, {}, &tr);
+    for (const auto& s : tr.sats)
+      if (s.tracked) unit[s.sys == GnssSystem::GPS ? s.prn : 100 * static_cast<int>(s.sys) + s.prn]
+                         .push_back(s.multipath_m / (0.4 / std::sin(s.el_rad)));
+  }
+  double sxy = 0, sxx = 0;
+  int n = 0;
+  for (const auto& [id, u] : unit) {
+    if (u.size() < 120) continue;  // tracked throughout
+    for (std::size_t k = 1; k < u.size(); ++k) sxy += u[k] * u[k - 1];
+    for (double x : u) sxx += x * x;
+    n += static_cast<int>(u.size());
+  }
+  EXPECT_GT(n, 1000);
+  return {sxy / sxx, std::sqrt(sxx / n)};
+}
+
+TEST(GnssReceiver, MultipathIsABiasStandingStillAndNearlyWhiteWhenMoving) {
+  const MultipathStats parked = multipathStats(0.0), driving = multipathStats(2.0);
+  EXPECT_GT(parked.corr, 0.95);   // exp(-1 s / 60 s) = 0.98
+  EXPECT_LT(driving.corr, 0.15);  // exp(-2 m / 0.5 m - 1/60) = 0.018
+  EXPECT_NEAR(driving.std, 1.0, 0.1);  // std sigma0 / sin(el); parked: too few independent draws
+  // and it is in the pseudorange: off, the same receiver gives the noise-free range
+  GnssSimConfig g = noiseFreeGnss();
+  GnssReceiver off = makeReceiver(g, 3);
+  g.multipath_sigma0_m = 0.4;
+  GnssReceiver on = makeReceiver(g, 3);
+  GnssEpochTruth tr;
+  const GnssEpoch e_off = off.observe(0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), {});
+  const GnssEpoch e_on = on.observe(0, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), {}, &tr);
+  ASSERT_EQ(e_off.obs.size(), e_on.obs.size());
+  for (std::size_t k = 0; k < e_on.obs.size(); ++k) {
+    for (const auto& s : tr.sats) {
+      if (s.sys != e_on.obs[k].sys || s.prn != e_on.obs[k].prn) continue;
+      EXPECT_NE(s.multipath_m, 0.0);
+      EXPECT_NEAR(e_on.obs[k].pseudorange_m - e_off.obs[k].pseudorange_m, s.multipath_m, 1e-6);
+    }
+  }
 }
 
 TEST(NominalConstellation, GivesAFullSkyOnAnyDate) {

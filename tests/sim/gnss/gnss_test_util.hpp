@@ -31,6 +31,7 @@ inline GnssSimConfig noiseFreeGnss() {
   g.cn0_noise_db = 0;
   g.clock_h0 = g.clock_hm2 = 0;
   g.isb_sigma_s = 0;
+  g.multipath_sigma0_m = 0;
   return g;
 }
 
