@@ -79,6 +79,7 @@ ConsistencyResult checkConsistency(const FeatureManager& fm, const CameraPoses& 
   r.threshold_px = o.reproj_px;
   if (!judged.empty()) {
     std::vector<double> res;
+    res.reserve(judged.size());
     for (const Judged& j : judged) res.push_back(j.reproj);
     auto mid = res.begin() + static_cast<std::ptrdiff_t>(res.size() / 2);
     std::nth_element(res.begin(), mid, res.end());
