@@ -20,7 +20,8 @@ estimator:
   baselines: [wheel_odometry, no_anomaly_detection]
 checks:
   accuracy: {ate_rmse_max: 0.10, align: se3}
-  baselines: {must_beat: [wheel_odometry, no_anomaly_detection]}
+  # Issue #7: ATE <= 0.5x the same run without anomaly detection (paper: 0.07 vs 0.62 m).
+  baselines: {must_beat: [wheel_odometry, no_anomaly_detection], tolerance: -0.5}
   detections:
     - {truth: carpet_pull, event: wheel_anomaly, recall_min: 0.9, latency_max_s: 0.5}
 quick:

@@ -84,6 +84,7 @@ tip_over_deg: 45.0             # tilt above (0.5 s) -> tipped_over: no init, pos
 # in units of the calibrated per-sample noise) with std ~1 over one 15 Hz interval; 0.2 m/s^2 of
 # acceleration or 0.1 rad/s of turning already doubles it. eta, theta: the paper's 1 mm, 0.5 px.
 use_zupt: true                 # zero-velocity factors while stationary (after init)
+zupt_drop_wheel: true          # stationary (IMU + vision) but the wheels turn: drop the wheel factor
 still_horizon: true            # while stationary, the anomaly / parallax horizon starts at the stop
                                # (lowspeed quick: a false carpet alarm 0.2 s into a stop ended the ZUPT)
 zupt_glrt_threshold: 20.0      # beta

@@ -169,7 +169,7 @@ void Estimator::monitorNewest() {
   emit(j.t_ns, "motion", d);
   j.zero_velocity = j.still_interval = stationary_;
   // Wheels turning while IMU and vision say still (suspended / lifted robot): the wheel lies.
-  if (stationary_ && m.has_wheel && !m.wheel_still && j.wheel) dropWheel(j);
+  if (opt_.zupt_drop_wheel && stationary_ && m.has_wheel && !m.wheel_still && j.wheel) dropWheel(j);
 }
 
 void Estimator::rejectDynamic(const FrameFeatures& ff) {

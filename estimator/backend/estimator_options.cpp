@@ -20,7 +20,7 @@ namespace {
   X(init_visual_min_frames) X(init_min_depth_points) X(fail_max_ba) X(fail_max_bg)           \
   X(fail_max_jump_m) X(fail_min_features) X(fail_max_speed_mps) X(fail_wheel_excess_mps)        \
   X(fail_wheel_excess_s) X(dead_reckoning) X(camera_lost_periods) X(camera_gap_reset_s)      \
-  X(imu_gap_max_s) X(tip_over_deg) X(use_zupt) X(still_horizon) X(zupt_glrt_threshold)                \
+  X(imu_gap_max_s) X(tip_over_deg) X(use_zupt) X(zupt_drop_wheel) X(still_horizon) X(zupt_glrt_threshold)                \
   X(zupt_wheel_disp_m) X(zupt_parallax_px) X(zupt_min_frames) X(zupt_vel_sigma) X(zupt_pos_sigma)               \
   X(zupt_rot_sigma) X(use_wheel_anomaly) X(wheel_anomaly_m) X(wheel_anomaly_ref_dt_s) X(wheel_anomaly_horizon_s) X(wheel_anomaly_excess_mps) X(wheel_anomaly_excess_still_mps) X(wheel_anomaly_min_last_m)        \
   X(use_consistency_check) X(dynamic_reproj_px) X(dynamic_median_k) X(dynamic_reproj_min_px) X(dynamic_err3d_m) X(use_depth_validation)   \

@@ -104,6 +104,8 @@ struct EstimatorOptions {
   // Motion classifier / ZUPT: stationary when >= 2 of {IMU GLRT < beta, wheel displacement
   // per image < eta, mean parallax < theta} (see monitors/motion_classifier.hpp for the choice).
   bool use_zupt = true;                // zero-velocity factors while stationary (after init)
+  bool zupt_drop_wheel = true;         // while stationary with the wheels turning (suspended,
+                                       // lifted): drop the wheel factor (the wheels lie)
   bool still_horizon = true;           // while stationary, the wheel-anomaly / parallax horizon
                                        // starts no earlier than the stationary period
   double zupt_glrt_threshold = 20.0;   // beta, dimensionless (resting mean ~6)

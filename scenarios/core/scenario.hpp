@@ -30,7 +30,8 @@ struct InitCheck {
 
 struct BaselineCheck {
   std::vector<std::string> must_beat;  // baseline names the full system must beat on ATE
-  double tolerance = 0.0;              // relative slack: ate <= (1 + tol) * baseline ate
+  double tolerance = 0.0;              // relative slack: ate <= (1 + tol) * baseline ate; < 0 is a
+                                       // margin (-0.8: at most 0.2x the baseline), >= -0.99
 };
 
 /// Per-frame grading of an estimator event against a truth (see scenarios/run/detection.hpp).

@@ -150,7 +150,7 @@ void parseChecks(StrictMap m, Checks& out) {
   in.finish();
   StrictMap b = m.child("baselines");
   b.getStrings("must_beat", out.baselines.must_beat);
-  b.getInRange("tolerance", out.baselines.tolerance, 0.0, 10.0);
+  b.getInRange("tolerance", out.baselines.tolerance, -0.99, 10.0);
   b.finish();
   if (m.has("detections")) {
     const YAML::Node l = m.raw("detections");

@@ -182,7 +182,7 @@ std::vector<CheckResult> evaluateChecks(const Checks& checks, const nlohmann::js
       const double b = baselines[name]["ate_rmse_m"].get<double>() * (1.0 + checks.baselines.tolerance);
       r.bound = b;
       r.passed = ours.get<double>() <= b;
-      r.detail = fmt::format("ATE {:.4g} m vs {} {:.4g} m (x{:.2f} tolerance)", ours.get<double>(),
+      r.detail = fmt::format("ATE {:.4g} m vs {} {:.4g} m (bound x{:.2f} of it)", ours.get<double>(),
                              name, baselines[name]["ate_rmse_m"].get<double>(), 1.0 + checks.baselines.tolerance);
     }
     out.push_back(r);

@@ -13,7 +13,8 @@ const std::map<std::string, std::vector<std::string>>& table() {
       {"imu_gyro_wheel", {"imu_gyro_for_wheel=true"}},    // wheel yaw rate replaced by the IMU gyro z
       {"no_depth", {"use_depth=false"}},                  // monocular-style landmarks
       {"no_planar", {"use_planar=false"}},                // without the ground-robot constraint
-      {"no_anomaly_detection", {"use_wheel_anomaly=false"}},  // wheel factors never dropped
+      // wheel factors never dropped: neither the anomaly check nor the ZUPT's turning-wheel rule
+      {"no_anomaly_detection", {"use_wheel_anomaly=false", "zupt_drop_wheel=false"}},
       {"no_consistency_check", {"use_consistency_check=false"}},  // dynamic features kept
       {"no_zupt", {"use_zupt=false"}},                    // no zero-velocity update
       {"no_gnss", {"gnss.enable=false"}},                 // GNSS scenarios: the local estimate only

@@ -57,6 +57,11 @@ TEST(Checks, MustBeatBaselineWithTolerance) {
   EXPECT_TRUE(r[0].passed);   // 0.21 <= 0.2 * 1.1
   EXPECT_NEAR(r[0].bound.get<double>(), 0.22, 1e-12);
   EXPECT_FALSE(r[1].passed);  // eskf was not run
+  c.baselines.tolerance = -0.8;  // a margin: at most 0.2x the baseline ("5x worse without")
+  const auto m = evaluateChecks(c, {{"ate_rmse_m", 0.05}}, base);
+  EXPECT_FALSE(m[0].passed);  // 0.05 > 0.2 * 0.2
+  EXPECT_NEAR(m[0].bound.get<double>(), 0.04, 1e-12);
+  EXPECT_TRUE(evaluateChecks(c, {{"ate_rmse_m", 0.039}}, base)[0].passed);
 }
 
 TEST(Metrics, PercentileInterpolates) {
