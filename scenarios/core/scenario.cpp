@@ -126,7 +126,7 @@ Scenario loadScenario(const std::string& path, bool quick, const std::vector<std
   const Checks& c = s.checks;
   if (c.accuracy.ate_rmse_max < 0 && c.accuracy.drift_pct_max < 0 && c.accuracy.rpe_1m_max < 0 &&
       c.accuracy.ate_pct_max < 0 && c.accuracy.enu_rmse_max < 0 &&
-      c.init.mode.empty() && c.init.time_max_s < 0 && c.baselines.must_beat.empty() &&
+      c.init.mode.empty() && c.init.time_max_s < 0 && !c.visual_rejoin.enabled() && c.baselines.must_beat.empty() &&
       c.detections.empty() && !c.dynamic_features.enabled() && c.gnss.lowspeed_gated_min < 0 &&
       c.gnss.fast_gated_max < 0 && c.gnss.nlos_rejected_min < 0 && c.gnss.enu_must_beat.empty() &&
       c.gnss.drift_must_beat.empty() && c.gnss.growth_must_beat.empty())

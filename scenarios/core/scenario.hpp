@@ -75,9 +75,18 @@ struct DynamicFeaturesCheck {
   bool enabled() const { return people_removed_min >= 0 || static_removed_max >= 0; }
 };
 
+/// Visual factors rejoin after a camera fault (#7): the first solve with landmarks at most
+/// within_s after the end of the last window of fault type `after`; metrics.visual_rejoin.
+struct VisualRejoinCheck {
+  std::string after;     // fault type, e.g. "occlusion"; "" = not checked
+  double within_s = 1.0;
+  bool enabled() const { return !after.empty(); }
+};
+
 struct Checks {
   AccuracyCheck accuracy;
   InitCheck init;
+  VisualRejoinCheck visual_rejoin;
   BaselineCheck baselines;
   std::vector<DetectionSpec> detections;
   DynamicFeaturesCheck dynamic_features;

@@ -148,6 +148,15 @@ void parseChecks(StrictMap m, Checks& out) {
   in.get("mode", out.init.mode);
   in.getInRange("time_max_s", out.init.time_max_s, 0.0, 1e6);
   in.finish();
+  if (m.has("visual_rejoin")) {  // visual factors back after a camera fault (#7)
+    StrictMap v = m.child("visual_rejoin");
+    v.require("after", out.visual_rejoin.after);
+    const auto& known = knownFaultTypes();
+    if (std::find(known.begin(), known.end(), out.visual_rejoin.after) == known.end())
+      v.fail(v.node()["after"], "key 'checks.visual_rejoin.after': expected a fault type");
+    v.getInRange("within_s", out.visual_rejoin.within_s, 0.0, 1e6);
+    v.finish();
+  }
   StrictMap b = m.child("baselines");
   b.getStrings("must_beat", out.baselines.must_beat);
   b.getInRange("tolerance", out.baselines.tolerance, -0.99, 10.0);

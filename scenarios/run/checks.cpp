@@ -153,6 +153,14 @@ std::vector<CheckResult> evaluateChecks(const Checks& checks, const nlohmann::js
   }
   if (checks.init.time_max_s >= 0)
     out.push_back(upperBound("init.time_s", field(metrics, "init_time_s"), checks.init.time_max_s, "s"));
+  if (checks.visual_rejoin.enabled()) {
+    CheckResult r = upperBound("visual_rejoin.delay_s", at(metrics, {"visual_rejoin", "delay_s"}),
+                               checks.visual_rejoin.within_s, "s");
+    const nlohmann::json reason = at(metrics, {"visual_rejoin", "reason"});
+    if (reason.is_string()) r.detail += ": " + reason.get<std::string>();
+    else r.detail += " after the " + checks.visual_rejoin.after + " fault";
+    out.push_back(r);
+  }
   for (const auto& d : checks.detections) {
     const nlohmann::json det = metrics.contains("detections") && metrics["detections"].contains(d.key())
                                    ? metrics["detections"][d.key()] : nlohmann::json::object();

@@ -46,6 +46,27 @@ nlohmann::json initMetrics(const std::vector<Event>& events) {
   return {{"init_mode", nullptr}, {"init_time_s", nullptr}};
 }
 
+nlohmann::json visualRejoinMetrics(const std::vector<Event>& events,
+                                   const std::vector<std::pair<double, double>>& windows) {
+  nlohmann::json m = {{"fault_end_s", nullptr}, {"first_visual_solve_s", nullptr}, {"delay_s", nullptr}};
+  if (windows.empty()) {
+    m["reason"] = "no window of the fault in the run";
+    return m;
+  }
+  double end = windows.front().second;
+  for (const auto& w : windows) end = std::max(end, w.second);
+  m["fault_end_s"] = end;
+  for (const auto& e : events) {
+    if (e.type != "solver" || toSec(e.t_ns) < end - 1e-6) continue;
+    if (e.data.value("landmarks", 0) <= 0) continue;
+    m["first_visual_solve_s"] = toSec(e.t_ns);
+    m["delay_s"] = std::max(0.0, toSec(e.t_ns) - end);
+    return m;
+  }
+  m["reason"] = "no solve with visual landmarks after the fault";
+  return m;
+}
+
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
   std::sort(v.begin(), v.end());

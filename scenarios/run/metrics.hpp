@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -21,6 +22,12 @@ nlohmann::json accuracyMetrics(const std::vector<StampedPose>& gt, const std::ve
 
 /// init_mode and init_time_s (first "initialized" event), null when none.
 nlohmann::json initMetrics(const std::vector<Event>& events);
+
+/// Visual factors back after a camera fault (#7): fault_end_s (end of the last of `windows`, s),
+/// first_visual_solve_s (first "solver" event at or after it with landmarks > 0), delay_s; the
+/// times are null (with "reason") when there is no window, or no such solve before the run ends.
+nlohmann::json visualRejoinMetrics(const std::vector<Event>& events,
+                                   const std::vector<std::pair<double, double>>& windows);
 
 /// p-th percentile (0..100) by linear interpolation; NaN for an empty list.
 double percentile(std::vector<double> v, double p);

@@ -65,6 +65,9 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
   eval::EvalResult est_eval;
   nlohmann::json metrics = accuracyMetrics(rec.truth, rec.estimate, align, &est_eval);
   metrics.update(initMetrics(rec.events));
+  if (s.checks.visual_rejoin.enabled())
+    metrics["visual_rejoin"] =
+        visualRejoinMetrics(rec.events, truthWindows(s.checks.visual_rejoin.after, rec.faults, rec.still_windows));
   if (gnss) {
     metrics["enu"] = accuracyMetrics(rec.truth, rec.estimate_enu, eval::AlignMode::NONE);
     metrics["enu_rmse_m"] = metrics["enu"].contains("ate_rmse_m") ? metrics["enu"]["ate_rmse_m"] : nlohmann::json();

@@ -91,10 +91,11 @@ std::vector<sim::TruthSample> toTruthSamples(const std::vector<StampedPose>& tru
   return out;
 }
 
-/// Event types the detection checks grade (kept in memory by the EventLog).
+/// Event types the detection and visual-rejoin checks grade (kept in memory by the EventLog).
 std::vector<std::string> gradedEvents(const Scenario& s) {
   std::vector<std::string> out;
   for (const auto& d : s.checks.detections) out.push_back(d.event);
+  if (s.checks.visual_rejoin.enabled()) out.emplace_back("solver");
   return out;
 }
 

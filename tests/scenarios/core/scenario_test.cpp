@@ -114,6 +114,16 @@ TEST_F(ScenarioFile, GnssMultipathKeysAreReadAndRangeChecked) {
   EXPECT_NE(e.find("sensors.gnss.multipath_corr_dist_m"), std::string::npos) << e;
 }
 
+TEST_F(ScenarioFile, VisualRejoinNamesAFaultTypeAndIsACheckAlone) {
+  const std::string none = replaced(replaced(kValid, "  accuracy: {ate_rmse_max: 0.1}\n", ""), "  init: {mode: visual}\n", "");
+  const Scenario s = loadScenario(write(replaced(none, "checks:\n", "checks:\n  visual_rejoin: {after: occlusion, within_s: 0.5}\n")));
+  EXPECT_EQ(s.checks.visual_rejoin.after, "occlusion");
+  EXPECT_DOUBLE_EQ(s.checks.visual_rejoin.within_s, 0.5);
+  const std::string e = error(replaced(kValid, "checks:\n", "checks:\n  visual_rejoin: {after: eclipse}\n"));
+  EXPECT_NE(e.find("checks.visual_rejoin.after"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a fault type"), std::string::npos) << e;
+}
+
 TEST_F(ScenarioFile, UnknownKeyNamesFileLineAndKey) {
   const std::string e = error(replaced(kValid, "  imu: {rate_hz: 400}", "  imu: {rate_hz: 400, bogus: 1}"));
   EXPECT_NE(e.find(path_ + ":13:"), std::string::npos) << e;  // the imu line

@@ -64,6 +64,30 @@ TEST(Checks, MustBeatBaselineWithTolerance) {
   EXPECT_TRUE(evaluateChecks(c, {{"ate_rmse_m", 0.039}}, base)[0].passed);
 }
 
+TEST(Metrics, VisualRejoinIsTheFirstSolveWithLandmarksAfterTheLastWindow) {
+  const std::vector<Event> ev{{toNs(1.0), "solver", {{"landmarks", 30}}},   // before: ignored
+                              {toNs(8.0), "solver", {{"landmarks", 0}}},    // still blind
+                              {toNs(8.133), "solver", {{"landmarks", 12}}},
+                              {toNs(9.0), "solver", {{"landmarks", 40}}}};
+  const auto m = visualRejoinMetrics(ev, {{0.0, 3.0}, {5.0, 8.0}});
+  EXPECT_DOUBLE_EQ(m["fault_end_s"].get<double>(), 8.0);
+  EXPECT_NEAR(m["delay_s"].get<double>(), 0.133, 1e-9);
+  EXPECT_TRUE(visualRejoinMetrics(ev, {})["delay_s"].is_null());
+  const auto never = visualRejoinMetrics(ev, {{0.0, 9.5}});
+  EXPECT_TRUE(never["delay_s"].is_null());
+  EXPECT_TRUE(never["reason"].is_string());
+
+  Checks c;
+  c.visual_rejoin.after = "occlusion";
+  c.visual_rejoin.within_s = 1.0;
+  EXPECT_TRUE(evaluateChecks(c, {{"visual_rejoin", m}}, {})[0].passed);
+  const auto r = evaluateChecks(c, {{"visual_rejoin", never}}, {});
+  EXPECT_FALSE(r[0].passed);  // never rejoined: fails, saying why
+  EXPECT_NE(r[0].detail.find("no solve"), std::string::npos) << r[0].detail;
+  c.visual_rejoin.within_s = 0.1;
+  EXPECT_FALSE(evaluateChecks(c, {{"visual_rejoin", m}}, {})[0].passed);
+}
+
 TEST(Metrics, PercentileInterpolates) {
   EXPECT_DOUBLE_EQ(percentile({1, 2, 3, 4, 5}, 50), 3);
   EXPECT_DOUBLE_EQ(percentile({1, 2, 3, 4}, 50), 2.5);
