@@ -11,14 +11,14 @@ duration: 90
 seed: 14
 gating: false
 gating_reason: >
-  new scenario (#8): quick run (seed 14, 160x120, 45 s): ATE 0.611 m <= 0.63 m, within 3 % of the
-  bound (the local estimate at 0.15-0.2 m/s; wheel odometry 0.033 m); checks.gnss: 21 of 21
-  epochs with ground-truth speed < 0.3 m/s after the GNSS init gated (1 more before the init, not
-  graded), 0 of 16 faster epochs gated for speed; FAILS "better than without gating": ENU RMSE
-  1.581 m with the gate vs 1.413 m for no_lowspeed_gating over the same 579 poses (the local
-  ATE is the same 0.611 m: the anchor filter never moves the local poses). Full run (seed 14,
-  640x480, 90 s): ATE 0.131 m, 48 of 48 slow epochs gated, 0 of 34 faster ones; ENU RMSE 0.966 m
-  vs 0.883 m without the gate (fails).
+  FAILS "better than without gating". Quick run (seed 14, 160x120, 45 s, session 7): ATE 0.157 m
+  <= 0.63 m; checks.gnss: 21 of 21 epochs with ground-truth speed < 0.3 m/s after the GNSS init
+  gated, 0 of 16 faster epochs gated for speed; session 6: ENU RMSE 1.581 m with the gate vs
+  1.413 m for no_lowspeed_gating (the local ATE is the same: the anchor filter never moves the
+  local poses). Full run (seed 14, 640x480, 90 s, session 5): ATE 0.131 m, 48 of 48 slow epochs
+  gated, 0 of 34 faster ones; ENU RMSE 0.966 m vs 0.883 m without the gate. With simulated
+  multipath (session 7, sensors.gnss.multipath_sigma0_m=0.4) the gate still loses: 2.461 vs
+  1.994 m (docs/gnss-checks.md).
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   lookahead_m: 1.0
