@@ -47,7 +47,7 @@ class ScenarioFile : public ::testing::Test {
   }
   void TearDown() override { std::remove(path_.c_str()); }
   /// Loads and returns the InputError message ("" when it loaded).
-  std::string error(const std::string& text, bool quick = false, std::vector<std::string> sets = {}) {
+  std::string error(const std::string& text, bool quick = false, const std::vector<std::string>& sets = {}) {
     try {
       loadScenario(write(text), quick, sets);
     } catch (const InputError& e) {

@@ -125,6 +125,7 @@ TEST(GnssReceiver, DopplerIsMinusTheRangeRateOverLambda) {
   GnssReceiver rx = makeReceiver(noiseFreeGnss());
   const Eigen::Vector3d v(1.5, -0.5, 0);
   std::vector<GnssEpoch> e;
+  e.reserve(3);
   for (int k = 0; k < 3; ++k) e.push_back(rx.observe(k * 1000000000LL, v * k, v, {}));
   for (const auto& o : e[1].obs) {
     double p0 = 0, p2 = 0;
