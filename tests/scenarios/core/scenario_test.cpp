@@ -105,12 +105,7 @@ TEST_F(ScenarioFile, GnssMultipathKeysAreReadAndRangeChecked) {
   EXPECT_DOUBLE_EQ(s.sim.gnss.multipath_corr_dist_m, 0.8);
   EXPECT_DOUBLE_EQ(s.sim.gnss.multipath_static_tau_s, 120.0);
   EXPECT_DOUBLE_EQ(loadScenario(write(kValid)).sim.gnss.multipath_sigma0_m, 0.0);  // off by default
-  std::string e;
-  try {
-    loadScenario(write(kValid), false, {"sensors.gnss.multipath_corr_dist_m=0"});
-  } catch (const std::exception& x) {
-    e = x.what();
-  }
+  const std::string e = error(kValid, false, {"sensors.gnss.multipath_corr_dist_m=0"});
   EXPECT_NE(e.find("sensors.gnss.multipath_corr_dist_m"), std::string::npos) << e;
 }
 
