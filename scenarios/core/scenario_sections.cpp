@@ -5,6 +5,11 @@
 namespace gf::detail {
 namespace {
 
+bool isKnownFaultType(const std::string& type) {
+  const auto& known = knownFaultTypes();
+  return std::find(known.begin(), known.end(), type) != known.end();
+}
+
 void checkWindow(StrictMap& m, const YAML::Node& at, double start, double end, double duration,
                  const std::string& what) {
   if (!(start >= 0 && end > start && end <= duration + 1e-9))
@@ -108,7 +113,7 @@ void parseFaults(const YAML::Node& list, const std::string& file, double duratio
     StrictMap f(list[k], file, path);
     sim::FaultSpec spec;
     f.require("type", spec.type);
-    if (std::find(known.begin(), known.end(), spec.type) == known.end()) {
+    if (!isKnownFaultType(spec.type)) {
       std::string names;
       for (const auto& n : known) names += (names.empty() ? "" : ", ") + n;
       f.fail(list[k]["type"], "key '" + path + ".type': unknown fault type '" + spec.type +
@@ -151,8 +156,7 @@ void parseChecks(StrictMap m, Checks& out) {
   if (m.has("visual_rejoin")) {  // visual factors back after a camera fault (#7)
     StrictMap v = m.child("visual_rejoin");
     v.require("after", out.visual_rejoin.after);
-    const auto& known = knownFaultTypes();
-    if (std::find(known.begin(), known.end(), out.visual_rejoin.after) == known.end())
+    if (!isKnownFaultType(out.visual_rejoin.after))
       v.fail(v.node()["after"], "key 'checks.visual_rejoin.after': expected a fault type");
     v.getInRange("within_s", out.visual_rejoin.within_s, 0.0, 1e6);
     v.finish();
@@ -169,9 +173,8 @@ void parseChecks(StrictMap m, Checks& out) {
       DetectionSpec spec;
       d.require("truth", spec.truth);
       d.require("event", spec.event);
-      const auto& known = knownFaultTypes();
       const bool label = spec.truth == "stationary" || spec.truth == "wheel_invalid" || spec.truth == "camera_degraded";
-      if (!label && std::find(known.begin(), known.end(), spec.truth) == known.end())
+      if (!label && !isKnownFaultType(spec.truth))
         d.fail(l[i]["truth"], "key 'checks.detections[" + std::to_string(i) + "].truth': expected a fault type, 'stationary', 'wheel_invalid' or 'camera_degraded'");
       d.getInRange("recall_min", spec.recall_min, 0.0, 1.0);
       d.getInRange("precision_min", spec.precision_min, 0.0, 1.0);
