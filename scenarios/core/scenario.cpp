@@ -49,18 +49,29 @@ std::string resolveWorld(StrictMap& top, const std::string& world) {
   return p.string();
 }
 
+/// `estimator.set` as key=value overrides. A nested map is the dotted key of the estimator YAML
+/// (`gnss: {enable: true}` = `gnss.enable: true`), so `--set estimator.set.gnss.enable=true`
+/// works as well as the flat `gnss.enable: true` in the file.
+void addEstimatorSets(StrictMap set, const std::string& prefix, std::vector<std::string>& out) {
+  for (const auto& kv : set.node()) {
+    const std::string k = set.text(kv.first, "a plain key in 'estimator.set'");
+    if (kv.second.IsMap()) {
+      addEstimatorSets(set.child(k), prefix + k + ".", out);
+      continue;
+    }
+    if (!kv.second.IsScalar())
+      set.fail(kv.second, "key 'estimator.set." + prefix + k + "': expected a scalar or a map");
+    out.push_back(prefix + k + "=" + kv.second.Scalar());
+    set.raw(k);
+  }
+  set.finish();
+}
+
 void parseEstimator(StrictMap m, Scenario& s) {
   s.estimator_config = "config/estimator.yaml";
   m.get("config", s.estimator_config);
   if (m.has("set")) {
-    StrictMap set = m.child("set");
-    for (const auto& kv : set.node()) {
-      const std::string k = set.text(kv.first, "a plain key in 'estimator.set'");
-      if (!kv.second.IsScalar()) set.fail(kv.second, "key 'estimator.set." + k + "': expected a scalar");
-      s.estimator_overrides.push_back(k + "=" + kv.second.Scalar());
-      set.raw(k);
-    }
-    set.finish();
+    addEstimatorSets(m.child("set"), "", s.estimator_overrides);
   }
   if (m.has("baselines")) {
     const YAML::Node l = m.raw("baselines");

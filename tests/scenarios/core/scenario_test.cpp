@@ -97,6 +97,17 @@ TEST_F(ScenarioFile, SetOverridesAnyKey) {
   EXPECT_EQ(s.sim.seed, 9u);
 }
 
+TEST_F(ScenarioFile, EstimatorSetTakesNestedMapsAsDottedKeys) {
+  // A --set path through estimator.set builds a nested map: it is the estimator's dotted key.
+  const Scenario s = loadScenario(write(kValid), false, {"estimator.set.gnss.pose_coupling=true"});
+  ASSERT_EQ(s.estimator_overrides.size(), 2u);
+  EXPECT_EQ(s.estimator_overrides[0], "use_wheel=false");
+  EXPECT_EQ(s.estimator_overrides[1], "gnss.pose_coupling=true");
+  const std::string e = error(replaced(kValid, "set: {use_wheel: false}", "set: {gnss: {enable: [1, 2]}}"));
+  EXPECT_NE(e.find("estimator.set.gnss.enable"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected a scalar or a map"), std::string::npos) << e;
+}
+
 TEST_F(ScenarioFile, GnssMultipathKeysAreReadAndRangeChecked) {
   const Scenario s = loadScenario(write(kValid), false,
                                   {"sensors.gnss.multipath_sigma0_m=0.4", "sensors.gnss.multipath_corr_dist_m=0.8",
