@@ -122,6 +122,15 @@ bool GnssFusion::lowSpeed(const Window& w) {
   return slow;
 }
 
+// The window's mean speed lags the robot when the window spans seconds (full-size runs: slow
+// epochs right after a fast stretch were used), so an epoch is also gated by the speed at its
+// own time, interpolated between the two frames that bracket it.
+bool GnssFusion::epochSlow(const Window& w, std::size_t i, double u) const {
+  Eigen::Vector3d v;
+  antennaLocal(w, i, u, &v);
+  return opt_.use_lowspeed_gate && v.head<2>().norm() < opt_.lowspeed_mps;
+}
+
 void GnssFusion::addEpochFactors(ceres::Problem& p, Window& w, Buffered& b, std::size_t i, double u) {
   FrameClock& ci = clockOf(w[i]);
   FrameClock& cj = clockOf(w[i + 1]);
@@ -165,8 +174,11 @@ void GnssFusion::addFactors(ceres::Problem& problem, Window& w) {
     std::size_t i = 0;
     double u = 0;
     if (!bracket(w, b.raw.t_ns, &i, &u)) continue;
-    if (!b.screened) screenEpoch(b, w, i, u, gated);
-    if (b.prepared.sats.empty()) continue;
+    if (!b.screened) {
+      b.speed_gated = gated || epochSlow(w, i, u);
+      screenEpoch(b, w, i, u, b.speed_gated);
+    }
+    if (b.prepared.sats.empty() || b.speed_gated) continue;
     in_window.push_back({&b, {i, u}});
     for (const auto& s : b.prepared.sats)
       if (s.usable()) groups.insert(clockGroup(s.sys));

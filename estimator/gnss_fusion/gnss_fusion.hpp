@@ -76,6 +76,7 @@ class GnssFusion {
     bool has_local = false;
     Eigen::Vector3d p_w = Eigen::Vector3d::Zero(), v_w = Eigen::Vector3d::Zero();  // antenna
     bool screened = false;                 // prepared once, at its first pass in the window
+    bool speed_gated = false;              // pose_coupling: gated for low speed at that pass
     gnss_fusion::PreparedEpoch prepared;
     std::map<int, double> clock_seed;      // median pseudorange residual per clock group, m
     bool in_problem = false;               // its factors are in the last solve
@@ -101,6 +102,7 @@ class GnssFusion {
   void addClockFactors(ceres::Problem& p, Window& w, const std::vector<int>& groups);
   void ensureClocks(const Window& w, const std::vector<int>& groups, const Buffered* seed);
   bool lowSpeed(const Window& w);
+  bool epochSlow(const Window& w, std::size_t i, double u) const;
   // gnss_fusion_filter.cpp (pose_coupling = false)
   void filterEpochs(const Window& w);
   void filterOne(Buffered& b, const Window& w, std::size_t i, double u);

@@ -21,8 +21,10 @@ struct GnssFusionOptions {
   // Coupling. false (default): the anchor filter (anchor_filter.hpp) estimates anchor, yaw and
   // receiver clocks from the raw pseudoranges/Dopplers at the local antenna states, and never
   // moves the local poses. true: pseudorange/Doppler factors on the window poses in the
-  // sliding-window solve (GVINS-style); measured on campus_opensky: the GNSS vertical then
-  // pulls the local z (quick local ATE 0.69 m vs 0.127 m without GNSS).
+  // sliding-window solve (GVINS-style). Measured worse at the default weights and solver
+  // (campus_opensky quick local ATE 3.79 % vs 0.51 %); with trust_region levenberg_marquardt
+  // and pr_sigma_m 10 close to or better than the anchor filter on some runs, worse on others
+  // (docs/gnss-checks.md, "Window coupling").
   bool pose_coupling = false;
   // --- screening (each with a switch) ---
   bool use_elevation_mask = true;
@@ -40,7 +42,8 @@ struct GnssFusionOptions {
   // --- gating ---
   bool use_lowspeed_gate = true;
   double lowspeed_mps = 0.3;            // horizontal speed at the epoch below -> not used, m/s
-                                        // (pose_coupling: mean speed of the window)
+                                        // (pose_coupling: the window's mean speed, or the
+                                        // speed at the epoch, interpolated)
   double degraded_after_s = 1.5;        // < degraded_min_sats available this long -> gnss_degraded, s
   int degraded_min_sats = 4;            // available satellites of a standalone fix (fewer:
                                         // degraded, still fused; gnss_fusion/degraded_monitor.hpp)
