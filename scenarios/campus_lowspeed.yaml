@@ -19,9 +19,8 @@ gating_reason: >
   gated, 0 of 34 faster ones; ENU RMSE 0.966 m vs 0.883 m without the gate. With simulated
   multipath (session 7, sensors.gnss.multipath_sigma0_m=0.4) the gate still loses: 2.461 vs
   1.994 m (docs/gnss-checks.md). Session 8, window-coupled mode (gnss.pose_coupling, where GNSS
-  moves the local poses), LM, pr_sigma_m 10, local ATE gate on / off: quick seeds 14/21/22/23
-  0.180/0.305, 0.322/0.323, 0.244/0.352, 0.433/0.354 m; full seed 14 0.159 / 0.152 m. Not reliable
-  either.
+  moves the local poses), local ATE gate on / off: quick seeds 14/21/22/23 0.152/0.215,
+  0.118/0.117, 0.202/0.176, 0.225/0.247 m; full seed 14 0.158/0.126 m. Not reliable either.
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   lookahead_m: 1.0

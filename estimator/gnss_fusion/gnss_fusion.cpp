@@ -195,6 +195,13 @@ void GnssFusion::addFactors(ceres::Problem& problem, Window& w) {
     anchor_prior_yaw_ = yaw_block_[0];
     problem.AddResidualBlock(AnchorYawPrior::create(cur_.anchor, yaw_block_[0], opt_.anchor_prior_m, opt_.yaw_prior_rad),
                              nullptr, cur_.anchor.data(), yaw_block_);
+    if (opt_.window_gauge_prior) {
+      const Pose T0 = w[0].T_w_i();
+      frame_prior_p_ = T0.p;
+      frame_prior_yaw_ = yawOf(T0.q);
+      problem.AddResidualBlock(FramePositionYawPrior::create(frame_prior_p_, frame_prior_yaw_, opt_.anchor_prior_m, opt_.yaw_prior_rad),
+                               nullptr, w[0].pose);
+    }
   }
   last_groups_ = gv;
   for (auto& [b, iu] : in_window) addEpochFactors(problem, w, *b, iu.first, iu.second);

@@ -130,6 +130,8 @@ class GnssFusion {
   bool anchor_prior_added_ = false;       // AnchorYawPrior in the last solve
   Eigen::Vector3d anchor_prior_a_ = Eigen::Vector3d::Zero();
   double anchor_prior_yaw_ = 0;
+  Eigen::Vector3d frame_prior_p_ = Eigen::Vector3d::Zero();  // FramePositionYawPrior on frame 0
+  double frame_prior_yaw_ = 0;
   std::string last_init_status_;
   bool lowspeed_ = false;
   gnss_fusion::DegradedMonitor degraded_;

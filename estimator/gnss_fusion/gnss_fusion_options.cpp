@@ -12,7 +12,8 @@ namespace {
   X(use_lowspeed_gate) X(lowspeed_mps) X(degraded_after_s) X(pr_sigma_m) X(dopp_sigma_mps)   \
   X(huber_pr) X(clock_bias_rw_m) X(clock_drift_rw_mps) X(anchor_prior_m) X(yaw_prior_rad)    \
   X(use_doppler) X(init_min_epochs) X(init_span_s) X(init_min_distance_m) X(reinit_outage_s)  \
-  X(pose_coupling) X(anchor_rw_h_m) X(anchor_rw_v_m) X(yaw_rw_rad) X(innovation_sigmas)        \
+  X(pose_coupling) X(window_gauge_prior) X(anchor_rw_h_m) X(anchor_rw_v_m) X(yaw_rw_rad)    \
+  X(innovation_sigmas)                                                                         \
   X(reinit_gated_epochs) X(degraded_min_sats)
 
 }  // namespace

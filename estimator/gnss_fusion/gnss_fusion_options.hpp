@@ -21,11 +21,13 @@ struct GnssFusionOptions {
   // Coupling. false (default): the anchor filter (anchor_filter.hpp) estimates anchor, yaw and
   // receiver clocks from the raw pseudoranges/Dopplers at the local antenna states, and never
   // moves the local poses. true: pseudorange/Doppler factors on the window poses in the
-  // sliding-window solve (GVINS-style). Measured worse at the default weights and solver
-  // (campus_opensky quick local ATE 3.79 % vs 0.51 %); with trust_region levenberg_marquardt
-  // and pr_sigma_m 10 close to or better than the anchor filter on some runs, worse on others
-  // (docs/gnss-checks.md, "Window coupling").
+  // sliding-window solve (GVINS-style). Measured (docs/gnss-checks.md, "Window coupling"):
+  // better local ATE on open sky, worse near buildings and trees and with few satellites.
   bool pose_coupling = false;
+  // pose_coupling: when the window factors start, a prior on window frame 0's position and yaw
+  // (anchor_prior_m, yaw_prior_rad), carried by the marginalization. Until then the estimator
+  // held the window's gauge by fixing it, so the window has no absolute prior of its own.
+  bool window_gauge_prior = true;
   // --- screening (each with a switch) ---
   bool use_elevation_mask = true;
   double elevation_mask_deg = 30.0;     // deg (paper: 30)

@@ -80,5 +80,21 @@ TEST(GnssFactors, ClockAndPriorJacobians) {
   ::gf::test::expectAutodiffMatchesNumeric<AnchorYawPrior, 4, 3, 1>(p, {a, y});
 }
 
+TEST(GnssFactors, FramePositionYawPriorZeroAtItsValueAndJacobian) {
+  // Yaw 3.0 rad with some roll and pitch: the prior reads the heading of the body x axis.
+  const Eigen::Quaterniond q = Eigen::AngleAxisd(3.0, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(-0.03, Eigen::Vector3d::UnitX());
+  PoseBlock pose(Eigen::Vector3d(4.0, -2.0, 0.3), q);
+  double r[4];
+  ASSERT_TRUE(FramePositionYawPrior(Eigen::Vector3d(4.0, -2.0, 0.3), 3.0, 0.3, 0.01)(pose.x, r));
+  for (double v : r) EXPECT_NEAR(v, 0.0, 1e-9);
+  const FramePositionYawPrior p(Eigen::Vector3d(3.9, -2.2, 0.0), -3.1, 0.3, 0.01);
+  ASSERT_TRUE(p(pose.x, r));
+  EXPECT_NEAR(r[0], 0.1 / 0.3, 1e-9);
+  EXPECT_NEAR(r[3], (6.1 - 2 * M_PI) / 0.01, 1e-6);  // wrapped across +-pi
+  ::gf::test::expectAutodiffMatchesNumeric<FramePositionYawPrior, 4, kPoseSize>(p, {pose.x});
+}
+
 }  // namespace
 }  // namespace gf::gnss_fusion

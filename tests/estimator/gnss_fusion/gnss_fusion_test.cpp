@@ -1,5 +1,5 @@
 // GnssFusion end to end on synthetic epochs (window-coupled mode): global initialization on a
-// straight drive, then the low-speed gate per epoch.
+// straight drive, then the low-speed gate per epoch and the window's position/yaw prior.
 #include "estimator/gnss_fusion/gnss_fusion.hpp"
 
 #include <cmath>
@@ -122,6 +122,29 @@ TEST_F(GnssFusionGate, AnEpochBetweenSlowFramesIsGatedWhileTheWindowMeanIsFast) 
   // only without the gate.
   EXPECT_GT(on.residuals, 0);
   EXPECT_GT(off.residuals, on.residuals);
+}
+
+TEST_F(GnssFusionGate, WindowFactorsStartWithAPositionYawPriorOnFrameZero) {
+  for (const bool on : {true, false}) {
+    opt_.window_gauge_prior = on;
+    fusion_ = std::make_unique<GnssFusion>(opt_, Eigen::Vector3d::Zero());
+    fusion_->setNavigation(std::make_shared<const gnss::NavData>(nav_));
+    w_.clear();
+    double t = 0;
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    ASSERT_TRUE(drive(t, p, 14.0));
+    ceres::Problem problem;  // no marginalization prior holds the anchor: the priors are added
+    fusion_->addFactors(problem, w_);
+    std::vector<ceres::ResidualBlockId> blocks;
+    if (problem.HasParameterBlock(w_[0].pose)) problem.GetResidualBlocksForParameterBlock(w_[0].pose, &blocks);
+    int priors = 0;
+    for (ceres::ResidualBlockId id : blocks) {
+      std::vector<double*> params;
+      problem.GetParameterBlocksForResidualBlock(id, &params);
+      priors += params.size() == 1 && problem.GetCostFunctionForResidualBlock(id)->num_residuals() == 4;
+    }
+    EXPECT_EQ(priors, on ? 1 : 0) << "window_gauge_prior " << on;
+  }
 }
 
 }  // namespace
