@@ -26,7 +26,9 @@ sensors:
 estimator:
   config: config/estimator.yaml
   # no_gnss: the same estimator with gnss.enable=false (the drift check's baseline).
-  baselines: [wheel_odometry, spp, spp_loose, no_gnss]
+  # window_coupling: the GNSS factors on the window poses (gnss.pose_coupling), for comparison;
+  # its local ATE and ENU RMSE are in results.json (docs/gnss-checks.md, "Window coupling").
+  baselines: [wheel_odometry, spp, spp_loose, no_gnss, window_coupling]
   # GNSS fusion (#8) on: anchor filter (estimator/gnss_fusion/anchor_filter.hpp), weights from
   # the receiver's reported std plus 0.3 m / sin(el) of model error, Huber 1.5.
   set: {gnss.enable: true, gnss.pr_sigma_m: 0.3, gnss.huber_pr: 1.5}

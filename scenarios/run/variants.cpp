@@ -19,6 +19,8 @@ const std::map<std::string, std::vector<std::string>>& table() {
       {"no_zupt", {"use_zupt=false"}},                    // no zero-velocity update
       {"no_gnss", {"gnss.enable=false"}},                 // GNSS scenarios: the local estimate only
       {"no_lowspeed_gating", {"gnss.use_lowspeed_gate=false"}},  // GNSS used at any speed
+      // GVINS-style pseudorange/Doppler factors on the window poses instead of the anchor filter
+      {"window_coupling", {"gnss.pose_coupling=true"}},
   };
   return t;
 }
