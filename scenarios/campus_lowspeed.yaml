@@ -20,7 +20,9 @@ gating_reason: >
   multipath (session 7, sensors.gnss.multipath_sigma0_m=0.4) the gate still loses: 2.461 vs
   1.994 m (docs/gnss-checks.md). Session 8, window-coupled mode (gnss.pose_coupling, where GNSS
   moves the local poses), local ATE gate on / off: quick seeds 14/21/22/23 0.152/0.215,
-  0.118/0.117, 0.202/0.176, 0.225/0.247 m; full seed 14 0.158/0.126 m. Not reliable either.
+  0.118/0.117, 0.202/0.176, 0.225/0.247 m; full seed 14 0.158/0.126 m. Not reliable either. With
+  multipath 0.4 m and the window mode the gate is ahead in 5 of 6 runs but 2 % behind on this
+  seed's quick run (0.259 vs 0.254 m).
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   lookahead_m: 1.0
