@@ -63,6 +63,13 @@ class GnssFusionGate : public ElkoDriveTest {
     }
     return init;
   }
+  /// A fresh fusion with opt_ and an empty window, driven 14 s: whether it initialized.
+  bool startInitialized(double& t, Eigen::Vector3d& p) {
+    fusion_ = std::make_unique<GnssFusion>(opt_, Eigen::Vector3d::Zero());
+    fusion_->setNavigation(std::make_shared<const gnss::NavData>(nav_));
+    w_.clear();
+    return drive(t, p, 14.0);
+  }
   static std::string gatedAt(const std::vector<Event>& ev, double t) {
     for (const Event& e : ev)
       if (e.type == "gnss_epoch" && std::abs(toSec(e.t_ns) - t) < 1e-6) return e.data.value("gated", "");
@@ -79,12 +86,9 @@ class GnssFusionGate : public ElkoDriveTest {
   /// 0.3 m/s, but an epoch between the two slow frames is not.
   SlowRun slowRun(bool gate) {
     opt_.use_lowspeed_gate = gate;
-    fusion_ = std::make_unique<GnssFusion>(opt_, Eigen::Vector3d::Zero());
-    fusion_->setNavigation(std::make_shared<const gnss::NavData>(nav_));
-    w_.clear();
     double t = 0;
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
-    EXPECT_TRUE(drive(t, p, 14.0)) << "no global initialization on a 14 m drive";
+    EXPECT_TRUE(startInitialized(t, p)) << "no global initialization on a 14 m drive";
     drive(t, p, 3.0);
     EXPECT_GT(residuals_, 0) << "fast window: GNSS factors expected";
     const Eigen::Vector3d slow = 0.05 * drive_.vel_w.normalized();
@@ -127,12 +131,9 @@ TEST_F(GnssFusionGate, AnEpochBetweenSlowFramesIsGatedWhileTheWindowMeanIsFast) 
 TEST_F(GnssFusionGate, WindowFactorsStartWithAPositionYawPriorOnFrameZero) {
   for (const bool on : {true, false}) {
     opt_.window_gauge_prior = on;
-    fusion_ = std::make_unique<GnssFusion>(opt_, Eigen::Vector3d::Zero());
-    fusion_->setNavigation(std::make_shared<const gnss::NavData>(nav_));
-    w_.clear();
     double t = 0;
     Eigen::Vector3d p = Eigen::Vector3d::Zero();
-    ASSERT_TRUE(drive(t, p, 14.0));
+    ASSERT_TRUE(startInitialized(t, p));
     ceres::Problem problem;  // no marginalization prior holds the anchor: the priors are added
     fusion_->addFactors(problem, w_);
     std::vector<ceres::ResidualBlockId> blocks;
