@@ -151,30 +151,26 @@ struct AnchorYawPrior {
   double yaw0_, inv_a_, inv_y_;
 };
 
-/// Prior on a window frame's position (m) and yaw (rad) at a given value: when the window
-/// factors start (and while the anchor is not in the marginalization prior), the window's
-/// absolute position and yaw have no other prior than the gauge the estimator held until then.
+/// Prior on a window frame's position (m) and yaw (heading of the body x axis, rad): the
+/// AnchorYawPrior residual on the frame's pose. When the window factors start (and while the
+/// anchor is not in the marginalization prior), the window's absolute position and yaw have no
+/// other prior than the gauge the estimator held until then.
 struct FramePositionYawPrior {
   FramePositionYawPrior(const Eigen::Vector3d& p0, double yaw0, double sigma_p, double sigma_yaw)
-      : p0_(p0), yaw0_(yaw0), inv_p_(1.0 / sigma_p), inv_y_(1.0 / sigma_yaw) {}
+      : prior_(p0, yaw0, sigma_p, sigma_yaw) {}
   template <typename T>
   bool operator()(const T* pose, T* r) const {
     using std::atan2;
-    using std::cos;
-    using std::sin;
     const PoseView<T> P(pose);
-    for (int k = 0; k < 3; ++k) r[k] = (P.p[k] - T(p0_[k])) * T(inv_p_);
     const Eigen::Matrix<T, 3, 1> x = P.q * Eigen::Matrix<T, 3, 1>(T(1), T(0), T(0));
-    const T d = atan2(x.y(), x.x()) - T(yaw0_);
-    r[3] = atan2(sin(d), cos(d)) * T(inv_y_);
-    return true;
+    const T yaw = atan2(x.y(), x.x());
+    return prior_(P.p.data(), &yaw, r);
   }
   static ceres::CostFunction* create(const Eigen::Vector3d& p0, double yaw0, double sp, double sy) {
     return new ceres::AutoDiffCostFunction<FramePositionYawPrior, 4, kPoseSize>(
         new FramePositionYawPrior(p0, yaw0, sp, sy));
   }
-  Eigen::Vector3d p0_;
-  double yaw0_, inv_p_, inv_y_;
+  AnchorYawPrior prior_;
 };
 
 }  // namespace gf::gnss_fusion

@@ -114,12 +114,7 @@ void GnssFusion::ensureClocks(const Window& w, const std::vector<int>& groups, c
 bool GnssFusion::lowSpeed(const Window& w) {
   double sum = 0;
   for (std::size_t k = 0; k < w.size(); ++k) sum += w[k].v().head<2>().norm();
-  const double speed = sum / static_cast<double>(std::max<std::size_t>(1, w.size()));
-  const bool slow = opt_.use_lowspeed_gate && speed < opt_.lowspeed_mps;
-  if (slow != lowspeed_)
-    emit(w.back().t_ns, slow ? "gnss_lowspeed_start" : "gnss_lowspeed_end", {{"speed_mps", speed}});
-  lowspeed_ = slow;
-  return slow;
+  return lowSpeedAt(w.back().t_ns, sum / static_cast<double>(std::max<std::size_t>(1, w.size())));
 }
 
 // The window's mean speed lags the robot when the window spans seconds (full-size runs: slow
@@ -128,7 +123,7 @@ bool GnssFusion::lowSpeed(const Window& w) {
 bool GnssFusion::epochSlow(const Window& w, std::size_t i, double u) const {
   Eigen::Vector3d v;
   antennaLocal(w, i, u, &v);
-  return opt_.use_lowspeed_gate && v.head<2>().norm() < opt_.lowspeed_mps;
+  return gatedSpeed(v.head<2>().norm());
 }
 
 void GnssFusion::addEpochFactors(ceres::Problem& p, Window& w, Buffered& b, std::size_t i, double u) {
@@ -193,19 +188,25 @@ void GnssFusion::addFactors(ceres::Problem& problem, Window& w) {
     anchor_prior_added_ = true;
     anchor_prior_a_ = cur_.anchor;
     anchor_prior_yaw_ = yaw_block_[0];
-    problem.AddResidualBlock(AnchorYawPrior::create(cur_.anchor, yaw_block_[0], opt_.anchor_prior_m, opt_.yaw_prior_rad),
-                             nullptr, cur_.anchor.data(), yaw_block_);
+    problem.AddResidualBlock(anchorPrior(), nullptr, cur_.anchor.data(), yaw_block_);
     if (opt_.window_gauge_prior) {
       const Pose T0 = w[0].T_w_i();
       frame_prior_p_ = T0.p;
       frame_prior_yaw_ = yawOf(T0.q);
-      problem.AddResidualBlock(FramePositionYawPrior::create(frame_prior_p_, frame_prior_yaw_, opt_.anchor_prior_m, opt_.yaw_prior_rad),
-                               nullptr, w[0].pose);
+      problem.AddResidualBlock(framePrior(), nullptr, w[0].pose);
     }
   }
   last_groups_ = gv;
   for (auto& [b, iu] : in_window) addEpochFactors(problem, w, *b, iu.first, iu.second);
   addClockFactors(problem, w, gv);
+}
+
+ceres::CostFunction* GnssFusion::anchorPrior() const {
+  return AnchorYawPrior::create(anchor_prior_a_, anchor_prior_yaw_, opt_.anchor_prior_m, opt_.yaw_prior_rad);
+}
+
+ceres::CostFunction* GnssFusion::framePrior() const {
+  return FramePositionYawPrior::create(frame_prior_p_, frame_prior_yaw_, opt_.anchor_prior_m, opt_.yaw_prior_rad);
 }
 
 std::vector<Event> GnssFusion::drainEvents() {

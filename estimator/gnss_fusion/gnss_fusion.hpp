@@ -103,6 +103,12 @@ class GnssFusion {
   void ensureClocks(const Window& w, const std::vector<int>& groups, const Buffered* seed);
   bool lowSpeed(const Window& w);
   bool epochSlow(const Window& w, std::size_t i, double u) const;
+  /// The low-speed gate's test on one horizontal speed (m/s); false with the gate off.
+  bool gatedSpeed(double speed_mps) const { return opt_.use_lowspeed_gate && speed_mps < opt_.lowspeed_mps; }
+  /// The anchor/yaw and frame-0 priors at their stored values (the solve's and the
+  /// marginalization's copies must match).
+  ceres::CostFunction* anchorPrior() const;
+  ceres::CostFunction* framePrior() const;
   // gnss_fusion_filter.cpp (pose_coupling = false)
   void filterEpochs(const Window& w);
   void filterOne(Buffered& b, const Window& w, std::size_t i, double u);

@@ -43,7 +43,7 @@ void GnssFusion::startFilter(const GlobalInitResult& r, TimeNs t_last, const Eig
 }
 
 bool GnssFusion::lowSpeedAt(TimeNs t, double speed) {
-  const bool slow = opt_.use_lowspeed_gate && speed < opt_.lowspeed_mps;
+  const bool slow = gatedSpeed(speed);
   if (slow != lowspeed_) emit(t, slow ? "gnss_lowspeed_start" : "gnss_lowspeed_end", {{"speed_mps", speed}});
   lowspeed_ = slow;
   return slow;

@@ -125,11 +125,8 @@ void GnssFusion::addMarginalization(MarginalizationInfo& info, Window& w, MargTe
     if (c0.has[g]) add(ScalarPrior::create(c0.bias[g], 1e3), nullptr, {c0.bias + g}, {0});
   add(ScalarPrior::create(c0.drift, 1e2), nullptr, {&c0.drift}, {0});
   if (anchor_prior_added_) {
-    add(AnchorYawPrior::create(anchor_prior_a_, anchor_prior_yaw_, opt_.anchor_prior_m, opt_.yaw_prior_rad),
-        nullptr, {cur_.anchor.data(), yaw_block_}, {});
-    if (opt_.window_gauge_prior)
-      add(FramePositionYawPrior::create(frame_prior_p_, frame_prior_yaw_, opt_.anchor_prior_m, opt_.yaw_prior_rad),
-          nullptr, {w[0].pose}, {0});
+    add(anchorPrior(), nullptr, {cur_.anchor.data(), yaw_block_}, {});
+    if (opt_.window_gauge_prior) add(framePrior(), nullptr, {w[0].pose}, {0});
   }
   auto i1 = clocks_.find(w[1].id);
   if (i1 == clocks_.end() || last_groups_.empty()) return;

@@ -17,7 +17,7 @@ namespace {
 constexpr std::size_t kWindow = 4;
 constexpr double kFrameDtS = 0.5;
 
-class GnssFusionGate : public ElkoDriveTest {
+class GnssFusionWindowMode : public ElkoDriveTest {
  protected:
   void SetUp() override {
     ElkoDriveTest::SetUp();
@@ -116,7 +116,7 @@ class GnssFusionGate : public ElkoDriveTest {
   int residuals_ = 0;
 };
 
-TEST_F(GnssFusionGate, AnEpochBetweenSlowFramesIsGatedWhileTheWindowMeanIsFast) {
+TEST_F(GnssFusionWindowMode, AnEpochBetweenSlowFramesIsGatedWhileTheWindowMeanIsFast) {
   const SlowRun on = slowRun(true);
   EXPECT_EQ(on.gated, "lowspeed");
   EXPECT_FALSE(on.window_slow) << "the window mean is fast: no gnss_lowspeed_start";
@@ -128,7 +128,7 @@ TEST_F(GnssFusionGate, AnEpochBetweenSlowFramesIsGatedWhileTheWindowMeanIsFast) 
   EXPECT_GT(off.residuals, on.residuals);
 }
 
-TEST_F(GnssFusionGate, WindowFactorsStartWithAPositionYawPriorOnFrameZero) {
+TEST_F(GnssFusionWindowMode, WindowFactorsStartWithAPositionYawPriorOnFrameZero) {
   for (const bool on : {true, false}) {
     opt_.window_gauge_prior = on;
     double t = 0;
