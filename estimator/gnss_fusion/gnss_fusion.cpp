@@ -70,7 +70,18 @@ void GnssFusion::screenEpoch(Buffered& b, const Window& w, std::size_t i, double
   if (initialized_ && last_clock_t_ >= 0)
     for (int g = 0; g < kClockGroups; ++g)
       if (last_clock_.has[g]) pred[g] = last_clock_.bias[g] + last_clock_.drift * toSec(b.raw.t_ns - last_clock_t_);
-  if (opt_.use_residual_check) residualTest(b.prepared, rx, initialized_ ? &pred : nullptr, opt_);
+  if (opt_.use_residual_check) {
+    residualTest(b.prepared, rx, initialized_ ? &pred : nullptr, opt_);
+    if (initialized_ && opt_.use_window_innovation && !pred.empty()) {
+      // The clock prediction loses accuracy with the time since the last solved clock (two-state
+      // clock model), so a long gap widens the test instead of rejecting every satellite.
+      const double dt = std::abs(toSec(b.raw.t_ns - last_clock_t_));
+      const double var = opt_.window_pred_sigma_m * opt_.window_pred_sigma_m +
+                         opt_.clock_bias_rw_m * opt_.clock_bias_rw_m * dt +
+                         opt_.clock_drift_rw_mps * opt_.clock_drift_rw_mps * dt * dt * dt / 3.0;
+      innovationTest(b.prepared, rx, pred, opt_.innovation_sigmas, std::sqrt(var));
+    }
+  }
   std::map<int, std::vector<double>> res;
   std::map<std::string, int> counts;
   for (auto& s : b.prepared.sats) {
@@ -206,7 +217,8 @@ ceres::CostFunction* GnssFusion::anchorPrior() const {
 }
 
 ceres::CostFunction* GnssFusion::framePrior() const {
-  return FramePositionYawPrior::create(frame_prior_p_, frame_prior_yaw_, opt_.anchor_prior_m, opt_.yaw_prior_rad);
+  return FramePositionYawPrior::create(frame_prior_p_, frame_prior_yaw_, opt_.window_frame_prior_m,
+                                       opt_.window_frame_prior_rad);
 }
 
 std::vector<Event> GnssFusion::drainEvents() {

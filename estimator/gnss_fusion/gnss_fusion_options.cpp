@@ -12,8 +12,9 @@ namespace {
   X(use_lowspeed_gate) X(lowspeed_mps) X(degraded_after_s) X(pr_sigma_m) X(dopp_sigma_mps)   \
   X(huber_pr) X(clock_bias_rw_m) X(clock_drift_rw_mps) X(anchor_prior_m) X(yaw_prior_rad)    \
   X(use_doppler) X(init_min_epochs) X(init_span_s) X(init_min_distance_m) X(reinit_outage_s)  \
-  X(pose_coupling) X(window_gauge_prior) X(anchor_rw_h_m) X(anchor_rw_v_m) X(yaw_rw_rad)    \
-  X(innovation_sigmas)                                                                         \
+  X(pose_coupling) X(window_gauge_prior) X(window_frame_prior_m) X(window_frame_prior_rad)   \
+  X(anchor_rw_h_m) X(anchor_rw_v_m) X(yaw_rw_rad) X(innovation_sigmas)                         \
+  X(use_window_innovation) X(window_pred_sigma_m)                                              \
   X(reinit_gated_epochs) X(degraded_min_sats)
 
 }  // namespace
@@ -38,6 +39,9 @@ void loadGnssFusionOptions(StrictMap& m, GnssFusionOptions& o) {
   positive("anchor_rw_v_m", o.anchor_rw_v_m);
   positive("yaw_rw_rad", o.yaw_rw_rad);
   positive("innovation_sigmas", o.innovation_sigmas);
+  positive("window_frame_prior_m", o.window_frame_prior_m);
+  positive("window_frame_prior_rad", o.window_frame_prior_rad);
+  positive("window_pred_sigma_m", o.window_pred_sigma_m);
   if (o.elevation_mask_deg < -90 || o.elevation_mask_deg > 90)
     m.fail(m.node(), "key '" + m.keyPath("elevation_mask_deg") + "': must be in [-90, 90]");
   if (o.degraded_min_sats < 1)

@@ -25,9 +25,12 @@ struct GnssFusionOptions {
   // better local ATE on open sky, worse near buildings and trees and with few satellites.
   bool pose_coupling = false;
   // pose_coupling: when the window factors start, a prior on window frame 0's position and yaw
-  // (anchor_prior_m, yaw_prior_rad), carried by the marginalization. Until then the estimator
-  // held the window's gauge by fixing it, so the window has no absolute prior of its own.
+  // (window_frame_prior_m, window_frame_prior_rad), carried by the marginalization. Until then
+  // the estimator held the window's gauge by fixing it, so the window has no absolute prior of
+  // its own. The global initialization's uncertainty is the anchor's prior (anchor_prior_m).
   bool window_gauge_prior = true;
+  double window_frame_prior_m = 0.3;     // std of frame 0's position about its value, m
+  double window_frame_prior_rad = 0.01;  // std of frame 0's yaw about its value, rad
   // --- screening (each with a switch) ---
   bool use_elevation_mask = true;
   double elevation_mask_deg = 30.0;     // deg (paper: 30)
@@ -41,6 +44,12 @@ struct GnssFusionOptions {
   bool use_residual_check = true;       // RAIM-like test against the current estimate
   double residual_max_m = 8.0;          // |pseudorange residual - robust clock| above -> NLOS, m
   double residual_sigmas = 5.0;         // ... or above this many modelled stds (the larger)
+  // pose_coupling, after the initialization: each new epoch's pseudoranges are also tested
+  // against the window's predicted antenna position and the clock predicted from the last
+  // solve: innovation_sigmas * sqrt(sigma_pr^2 + window_pred_sigma_m^2 + clock growth since the
+  // last solved clock). The anchor filter has its own innovation test.
+  bool use_window_innovation = true;
+  double window_pred_sigma_m = 1.0;     // 1-sigma of the predicted range (position + clock), m
   // --- gating ---
   bool use_lowspeed_gate = true;
   double lowspeed_mps = 0.3;            // horizontal speed at the epoch below -> not used, m/s
@@ -57,14 +66,18 @@ struct GnssFusionOptions {
   // c * sqrt(h0 / 2) = 0.095 m/sqrt(s), c * sqrt(2 pi^2 h-2) = 0.19 m/s/sqrt(s).
   double clock_bias_rw_m = 0.1;         // bias-drift consistency std, m/sqrt(s)
   double clock_drift_rw_mps = 0.2;      // drift smoothness std, m/s/sqrt(s)
-  double anchor_prior_m = 0.3;          // prior on the anchor from the previous solve, m
-  double yaw_prior_rad = 0.01;          // prior on the yaw from the previous solve, rad
+  // pose_coupling: prior on the anchor and yaw at the global initialization's result (m, rad).
+  // 1.0 m / 0.05 rad (the anchor filter's initial std) measured better on tree, switch and
+  // campus_fewsats, worse on campus_opensky and campus_lowspeed (docs/gnss-checks.md).
+  double anchor_prior_m = 0.3;
+  double yaw_prior_rad = 0.01;
   bool use_doppler = true;              // Doppler factors
   // --- anchor filter (pose_coupling = false) ---
   double anchor_rw_h_m = 0.03;          // horizontal anchor random walk, m / sqrt(m travelled)
   double anchor_rw_v_m = 0.01;          // vertical anchor random walk, m / sqrt(m travelled)
   double yaw_rw_rad = 0.002;            // yaw random walk, rad / sqrt(m travelled)
   double innovation_sigmas = 4.0;       // normalized innovation above -> satellite rejected
+                                        // (also the window mode's innovation test)
   int reinit_gated_epochs = 3;          // epochs in a row with >= 4 satellites all rejected by
                                         // the innovation test -> re-initialization (diverged)
   // --- global initialization ---

@@ -141,4 +141,34 @@ int residualTest(PreparedEpoch& p, const Eigen::Vector3d& rx_ecef,
   return rejected;
 }
 
+int innovationTest(PreparedEpoch& p, const Eigen::Vector3d& rx_ecef, const std::map<int, double>& clock_pred,
+                   double gate_sigmas, double pred_sigma_m) {
+  std::map<int, std::vector<SatMeas*>> by_group;
+  for (auto& s : p.sats) {
+    if (!s.usable() || !clock_pred.count(clockGroup(s.sys))) continue;
+    s.residual_m = s.pr_m - modelRange(s, rx_ecef);
+    by_group[clockGroup(s.sys)].push_back(&s);
+  }
+  auto outlier = [&](const SatMeas& s, double clock) {
+    return std::abs(s.residual_m - clock) > gate_sigmas * std::hypot(s.sigma_pr_m, pred_sigma_m);
+  };
+  int rejected = 0;
+  for (auto& [g, sats] : by_group) {
+    double clock = clock_pred.at(g);
+    const auto n_out = std::count_if(sats.begin(), sats.end(), [&](const SatMeas* s) { return outlier(*s, clock); });
+    if (sats.size() >= 4 && 2 * static_cast<std::size_t>(n_out) > sats.size()) {
+      std::vector<double> r;
+      for (const SatMeas* s : sats) r.push_back(s->residual_m);
+      std::nth_element(r.begin(), r.begin() + static_cast<long>(r.size() / 2), r.end());
+      clock = r[r.size() / 2];
+    }
+    for (SatMeas* s : sats)
+      if (outlier(*s, clock)) {
+        s->reject = Reject::Residual;
+        ++rejected;
+      }
+  }
+  return rejected;
+}
+
 }  // namespace gf::gnss_fusion

@@ -65,4 +65,14 @@ double modelRange(const SatMeas& s, const Eigen::Vector3d& rx_ecef);
 int residualTest(PreparedEpoch& p, const Eigen::Vector3d& rx_ecef,
                  const std::map<int, double>* clock_pred, const GnssFusionOptions& o);
 
+/// Innovation test against a predicted receiver state (window mode, after the initialization):
+/// per clock group with a prediction in `clock_pred`, satellites with
+/// |residual - clock| > gate_sigmas * sqrt(sigma_pr^2 + pred_sigma_m^2) are rejected (Residual).
+/// pred_sigma_m: 1-sigma of the predicted range (antenna position and clock), m. When the test
+/// would reject more than half of a group of >= 4 satellites, the prediction is taken to be
+/// off (a clock jump) and that group is tested about its median residual instead.
+/// Returns how many were rejected.
+int innovationTest(PreparedEpoch& p, const Eigen::Vector3d& rx_ecef, const std::map<int, double>& clock_pred,
+                   double gate_sigmas, double pred_sigma_m);
+
 }  // namespace gf::gnss_fusion

@@ -98,6 +98,44 @@ TEST_F(GnssInitTest, ResidualTestRejectsNlosSatellite) {
   EXPECT_GT(prepareEpoch(weak, nav_, t.pos_ecef, o).usable(), 0);
 }
 
+// Window mode: a 5 m NLOS delay passes the coarse residual test (8 m) but not the innovation
+// test against the predicted clock; a wrong clock prediction falls back to the group's median;
+// a wider prediction sigma (a long gap since the last solved clock) lets it through.
+TEST_F(GnssInitTest, InnovationTestRejectsSmallNlosDelay) {
+  RxTruth t;
+  t.pos_ecef = drive_.ecef(Eigen::Vector3d::Zero());
+  t.vel_ecef.setZero();
+  GnssEpoch ep = makeEpoch(nav_, t0_, 0, t);
+  GnssFusionOptions o;
+  o.pr_sigma_m = 0.3;
+  PreparedEpoch p0 = prepareEpoch(ep, nav_, t.pos_ecef, o);
+  std::size_t victim = p0.sats.size();
+  int gps = 0;
+  for (std::size_t k = 0; k < p0.sats.size(); ++k) {  // the highest GPS satellite: smallest sigma
+    if (!p0.sats[k].usable() || p0.sats[k].sys != GnssSystem::GPS) continue;
+    ++gps;
+    if (victim == p0.sats.size() || p0.sats[k].el_rad > p0.sats[victim].el_rad) victim = k;
+  }
+  ASSERT_LT(victim, p0.sats.size());
+  ASSERT_GE(gps, 4);
+  ASSERT_LT(4.0 * std::hypot(p0.sats[victim].sigma_pr_m, 0.5), 5.0);
+  ep.obs[victim].pseudorange_m += 5.0;
+  const std::map<int, double> clock = {{0, t.clk_m}};
+  PreparedEpoch coarse = prepareEpoch(ep, nav_, t.pos_ecef, o);
+  EXPECT_EQ(residualTest(coarse, t.pos_ecef, &clock, o), 0);
+  PreparedEpoch p = coarse;
+  EXPECT_EQ(innovationTest(p, t.pos_ecef, clock, 4.0, 0.5), 1);
+  EXPECT_EQ(p.sats[victim].reject, Reject::Residual);
+  PreparedEpoch off = coarse;
+  EXPECT_EQ(innovationTest(off, t.pos_ecef, {{0, t.clk_m + 30.0}}, 4.0, 0.5), 1);
+  EXPECT_EQ(off.sats[victim].reject, Reject::Residual);
+  PreparedEpoch wide = coarse;
+  EXPECT_EQ(innovationTest(wide, t.pos_ecef, clock, 4.0, 2.0), 0);
+  // Groups without a prediction are not tested.
+  PreparedEpoch none = coarse;
+  EXPECT_EQ(innovationTest(none, t.pos_ecef, {}, 4.0, 0.5), 0);
+}
+
 TEST_F(GnssInitTest, ThreeSatellitesStillConstrainTheAnchor) {
   // Local poses known, yaw and clock known: 3 satellites over 3 epochs fix the anchor.
   GnssFusionOptions o;
@@ -116,6 +154,7 @@ TEST_F(GnssInitTest, ThreeSatellitesStillConstrainTheAnchor) {
   double anchor[3] = {drive_.anchor.x() + 4.0, drive_.anchor.y() - 3.0, drive_.anchor.z() + 2.0};
   double yaw[1] = {drive_.yaw}, clk[1] = {1500.0}, clk2[1] = {1500.0};
   std::vector<::gf::test::PoseBlock> poses;
+  poses.reserve(4);
   for (int k = 0; k < 4; ++k) poses.emplace_back(drive_.pw(k), Eigen::Quaterniond::Identity());
   ceres::Problem problem;
   for (int k = 0; k < 3; ++k)
