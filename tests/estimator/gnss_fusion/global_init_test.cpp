@@ -36,6 +36,13 @@ class GnssInitTest : public ElkoDriveTest {
     }
     return out;
   }
+  // A receiver standing at the drive's origin.
+  RxTruth standing() const {
+    RxTruth t;
+    t.pos_ecef = drive_.ecef(Eigen::Vector3d::Zero());
+    t.vel_ecef.setZero();
+    return t;
+  }
 };
 
 TEST_F(GnssInitTest, RecoversAnchorYawAndDriftNoiseFree) {
@@ -70,9 +77,7 @@ TEST_F(GnssInitTest, StandingStillYawIsNotObservable) {
 }
 
 TEST_F(GnssInitTest, ResidualTestRejectsNlosSatellite) {
-  RxTruth t;
-  t.pos_ecef = drive_.ecef(Eigen::Vector3d::Zero());
-  t.vel_ecef.setZero();
+  const RxTruth t = standing();
   GnssEpoch ep = makeEpoch(nav_, t0_, 0, t);
   GnssFusionOptions o;
   PreparedEpoch p0 = prepareEpoch(ep, nav_, t.pos_ecef, o);
@@ -102,9 +107,7 @@ TEST_F(GnssInitTest, ResidualTestRejectsNlosSatellite) {
 // test against the predicted clock; a wrong clock prediction falls back to the group's median;
 // a wider prediction sigma (a long gap since the last solved clock) lets it through.
 TEST_F(GnssInitTest, InnovationTestRejectsSmallNlosDelay) {
-  RxTruth t;
-  t.pos_ecef = drive_.ecef(Eigen::Vector3d::Zero());
-  t.vel_ecef.setZero();
+  const RxTruth t = standing();
   GnssEpoch ep = makeEpoch(nav_, t0_, 0, t);
   GnssFusionOptions o;
   o.pr_sigma_m = 0.3;
