@@ -73,8 +73,8 @@ void AnchorFilter::predict(double t_s, double dist_m, const Eigen::Vector3d& p_w
   // Two-state receiver clock (white frequency Sf, random-walk frequency Sg): one oscillator for
   // every constellation, so the noise is common to all clock groups (the inter-system biases
   // stay constant).
-  const double sf = n.clock_bias_m * n.clock_bias_m, sg = n.clock_drift_mps * n.clock_drift_mps;
-  const double q11 = sf * dt + sg * dt * dt * dt / 3.0, q12 = sg * dt * dt / 2.0;
+  const double sg = n.clock_drift_mps * n.clock_drift_mps;
+  const double q11 = clockBiasVariance(dt, n.clock_bias_m, n.clock_drift_mps), q12 = sg * dt * dt / 2.0;
   for (int g = 0; g < kClockGroups; ++g) {
     for (int h = 0; h < kClockGroups; ++h) P_(kClk + g, kClk + h) += q11;
     P_(kClk + g, kDrift) += q12;
@@ -117,8 +117,7 @@ AnchorUpdate AnchorFilter::update(PreparedEpoch& e, const Eigen::Vector3d& p_w, 
   for (const SatMeas& s : e.sats)
     if (s.usable() && !has_clock_[clockGroup(s.sys)]) fresh[clockGroup(s.sys)].push_back(s.pr_m - modelRange(s, rx));
   for (auto& [g, v] : fresh) {
-    std::sort(v.begin(), v.end());
-    x_(kClk + g) = v[v.size() / 2];
+    x_(kClk + g) = medianOf(std::move(v));
     P_.row(kClk + g).setZero();
     P_.col(kClk + g).setZero();
     P_(kClk + g, kClk + g) = kFreshClockVar;

@@ -77,8 +77,7 @@ void GnssFusion::screenEpoch(Buffered& b, const Window& w, std::size_t i, double
       // clock model), so a long gap widens the test instead of rejecting every satellite.
       const double dt = std::abs(toSec(b.raw.t_ns - last_clock_t_));
       const double var = opt_.window_pred_sigma_m * opt_.window_pred_sigma_m +
-                         opt_.clock_bias_rw_m * opt_.clock_bias_rw_m * dt +
-                         opt_.clock_drift_rw_mps * opt_.clock_drift_rw_mps * dt * dt * dt / 3.0;
+                         clockBiasVariance(dt, opt_.clock_bias_rw_m, opt_.clock_drift_rw_mps);
       innovationTest(b.prepared, rx, pred, opt_.innovation_sigmas, std::sqrt(var));
     }
   }
@@ -94,10 +93,7 @@ void GnssFusion::screenEpoch(Buffered& b, const Window& w, std::size_t i, double
            {{"sys", systemLetter(s.sys)}, {"prn", s.prn}, {"reason", rejectName(s.reject)},
             {"el_deg", s.el_rad * 180 / M_PI}, {"residual_m", s.residual_m}});
   }
-  for (auto& [g, v] : res) {
-    std::sort(v.begin(), v.end());
-    b.clock_seed[g] = v[v.size() / 2];
-  }
+  for (auto& [g, v] : res) b.clock_seed[g] = medianOf(std::move(v));
   const int usable = b.prepared.usable();
   degraded_.addEpoch(b.raw.t_ns, b.prepared.acquiring(), usable);
   emit(b.raw.t_ns, "gnss_epoch",

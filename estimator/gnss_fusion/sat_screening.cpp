@@ -1,6 +1,7 @@
 #include "estimator/gnss_fusion/sat_screening.hpp"
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 
 #include "estimator/gnss/sat_position.hpp"
@@ -112,6 +113,11 @@ double modelRange(const SatMeas& s, const Eigen::Vector3d& rx_ecef) {
   return (s.sat_pos - rx_ecef).norm() + s.corr_m;
 }
 
+double medianOf(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+  return v[v.size() / 2];
+}
+
 int residualTest(PreparedEpoch& p, const Eigen::Vector3d& rx_ecef,
                  const std::map<int, double>* clock_pred, const GnssFusionOptions& o) {
   std::map<int, std::vector<double>> by_group;
@@ -123,8 +129,7 @@ int residualTest(PreparedEpoch& p, const Eigen::Vector3d& rx_ecef,
   std::map<int, double> clock;
   for (auto& [g, v] : by_group) {
     if (v.size() >= 3) {
-      std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
-      clock[g] = v[v.size() / 2];
+      clock[g] = medianOf(std::move(v));
     } else if (clock_pred && clock_pred->count(g)) {
       clock[g] = clock_pred->at(g);
     }
@@ -158,9 +163,9 @@ int innovationTest(PreparedEpoch& p, const Eigen::Vector3d& rx_ecef, const std::
     const auto n_out = std::count_if(sats.begin(), sats.end(), [&](const SatMeas* s) { return outlier(*s, clock); });
     if (sats.size() >= 4 && 2 * static_cast<std::size_t>(n_out) > sats.size()) {
       std::vector<double> r;
+      r.reserve(sats.size());
       for (const SatMeas* s : sats) r.push_back(s->residual_m);
-      std::nth_element(r.begin(), r.begin() + static_cast<long>(r.size() / 2), r.end());
-      clock = r[r.size() / 2];
+      clock = medianOf(std::move(r));
     }
     for (SatMeas* s : sats)
       if (outlier(*s, clock)) {

@@ -55,6 +55,9 @@ struct PreparedEpoch {
 PreparedEpoch prepareEpoch(const GnssEpoch& e, const gnss::NavData& nav, const Eigen::Vector3d& rx_ecef,
                            const GnssFusionOptions& o);
 
+/// Element n/2 of v in ascending order (the upper median); v must not be empty.
+double medianOf(std::vector<double> v);
+
 /// Range of a satellite from rx plus the receiver-independent terms (no receiver clock), m.
 double modelRange(const SatMeas& s, const Eigen::Vector3d& rx_ecef);
 
