@@ -19,6 +19,7 @@
 #include "estimator/gnss/rinex_nav.hpp"
 #include "estimator/gnss/rinex_obs.hpp"
 #include "estimator/gnss/spp.hpp"
+#include "estimator/gnss/spp_csv.hpp"
 #include "estimator/io/atomic_file.hpp"
 #include "estimator/io/dataset_format.hpp"
 #include "sim/gnss/gnss_export.hpp"
@@ -36,30 +37,6 @@ struct SppArgs {
   std::string truth_csv;  // gnss/truth.csv of a simulated dataset
   std::string systems = "GECJ";  // RINEX letters of the constellations to use
 };
-
-constexpr const char* kHeader =
-    "gps_week,tow_s,x_ecef_m,y_ecef_m,z_ecef_m,lat_deg,lon_deg,height_m,n_sats,pdop,hdop,vdop,"
-    "gdop,clk_gps_m,clk_gal_m,clk_bds_m,vx_ecef_mps,vy_ecef_mps,vz_ecef_mps,clk_drift_mps,"
-    "n_excluded,raim_ok,status";
-
-double clockOf(const gnss::SppResult& r, GnssSystem s) {
-  const auto it = r.clock_bias_m.find(s);
-  return it == r.clock_bias_m.end() ? NAN : it->second;
-}
-
-std::string row(const gnss::SppResult& r) {
-  const gnss::WeekTow wt = gnss::toWeekTow(r.gps_time_s);
-  if (!r.valid) return fmt::format("{},{:.3f}{},{}", wt.week, wt.tow_s, std::string(",nan", 4 * 20), r.status);
-  const double nan_v = NAN;
-  const Eigen::Vector3d& v = r.vel_valid ? r.vel_ecef_mps : Eigen::Vector3d::Constant(nan_v);
-  return fmt::format(
-      "{},{:.3f},{:.4f},{:.4f},{:.4f},{:.9f},{:.9f},{:.4f},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},"
-      "{:.3f},{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{},{},{}",
-      wt.week, wt.tow_s, r.pos_ecef_m.x(), r.pos_ecef_m.y(), r.pos_ecef_m.z(), r.llh.lat_rad * 180 / M_PI,
-      r.llh.lon_rad * 180 / M_PI, r.llh.height_m, r.n_sats, r.pdop, r.hdop, r.vdop, r.gdop,
-      clockOf(r, GnssSystem::GPS), clockOf(r, GnssSystem::Galileo), clockOf(r, GnssSystem::BeiDou),
-      v.x(), v.y(), v.z(), r.vel_valid ? r.clock_drift_mps : nan_v, r.n_excluded, r.raim_ok ? 1 : 0, r.status);
-}
 
 // Truth position per epoch: key = GPS seconds rounded to ms.
 using TruthMap = std::map<long long, Eigen::Vector3d>;
@@ -116,8 +93,8 @@ int runSpp(const SppArgs& a) {
     seed = sols.back().valid ? sols.back().pos_ecef_m : Eigen::Vector3d::Zero();
   }
   writeFileAtomically(a.out, [&](std::ostream& out) {
-    out << kHeader << "\n";
-    for (const auto& s : sols) out << row(s) << "\n";
+    out << gnss::kSppCsvHeader << "\n";
+    for (const auto& s : sols) out << gnss::sppCsvRow(s) << "\n";
   });
   int valid = 0;
   for (const auto& s : sols) valid += s.valid ? 1 : 0;
