@@ -13,6 +13,7 @@ option(GF_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OF
 option(GF_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(GF_BUILD_BENCH "Build Google Benchmark programs" ON)
 option(GF_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang++ only, separate build dir)" OFF)
+option(GF_PCH "Precompile the heavy third-party headers (Eigen, Ceres, OpenCV, JSON, gtest, CLI11) once per target" ON)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 add_compile_options(-Wall -Wextra)
@@ -23,6 +24,19 @@ if(GF_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+
+# Precompiled headers: every translation unit of the estimator, the sim, the scenarios and the
+# tests parses Eigen and most parse Ceres, OpenCV, nlohmann::json or gtest; parsing them once per
+# target instead of once per file is the cheapest cut of the CI's two full builds. The sources
+# still include what they use (clang-tidy reads them without the PCH, tools/clang_tidy.sh).
+set(GF_PCH_COMMON <cmath> <algorithm> <map> <memory> <stdexcept> <string> <vector>
+    <Eigen/Core> <Eigen/Geometry> <ceres/ceres.h> <opencv2/core.hpp> <nlohmann/json.hpp>
+    <fmt/format.h>)
+function(gf_precompile target)
+  if(GF_PCH)
+    target_precompile_headers(${target} PRIVATE ${GF_PCH_COMMON} ${ARGN})
+  endif()
+endfunction()
 
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(Eigen3 REQUIRED)

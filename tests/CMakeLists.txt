@@ -29,6 +29,13 @@ foreach(d ${GF_TEST_DIRS})
   endif()
   target_link_libraries(${name} PRIVATE GTest::gmock)
   target_compile_definitions(${name} PRIVATE GF_TEST_DATA_DIR="${CMAKE_SOURCE_DIR}" GF_TEST_HAVE_GMOCK=1)
+  # One precompiled header per library the tests link (same flags), reused by the others.
+  if(GF_PCH AND DEFINED GF_TEST_PCH_${top})
+    target_precompile_headers(${name} REUSE_FROM ${GF_TEST_PCH_${top}})
+  else()
+    gf_precompile(${name} <gtest/gtest.h>)
+    set(GF_TEST_PCH_${top} ${name})
+  endif()
   gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 120)
 endforeach()
 

@@ -54,13 +54,30 @@ if [ "$n" = 0 ]; then echo "clang_tidy.sh: no files to check"; exit 0; fi
 
 start=$(date +%s)
 log=$(mktemp)
+# The build's precompiled headers (GF_PCH) are GCC's: clang-tidy reads the sources without them
+# (so a missing include is still found), from a copy of the compile commands.
+db=$(mktemp -d)
+/usr/bin/python3 -c 'import json,re,sys
+db=json.load(open(sys.argv[1]))
+for e in db:
+    for k in ("command",):
+        if k in e: e[k]=re.sub(r"\s-include\s+\S*cmake_pch\.hxx|\s-Winvalid-pch", "", e[k])
+    if "arguments" in e:
+        a=e["arguments"]; out=[]; skip=False
+        for i,x in enumerate(a):
+            if skip: skip=False; continue
+            if x=="-Winvalid-pch": continue
+            if x=="-include" and i+1<len(a) and a[i+1].endswith("cmake_pch.hxx"): skip=True; continue
+            out.append(x)
+        e["arguments"]=out
+json.dump(db,open(sys.argv[2],"w"))' "$bdir/compile_commands.json" "$db/compile_commands.json"
 set +e
 # One process per file, GF_TIDY_JOBS at a time; every finding is an error.
-xargs -P "$jobs" -n 1 "$tidy" -p "$bdir" --quiet --warnings-as-errors='*' <<<"$files" >"$log" 2>&1
+xargs -P "$jobs" -n 1 "$tidy" -p "$db" --quiet --warnings-as-errors='*' <<<"$files" >"$log" 2>&1
 rc=$?
 set -e
 grep -E '(warning|error):' "$log" | grep -v 'warnings generated' | sort -u || true
 findings=$(grep -cE '(warning|error): .*\[[a-z-]+.*\]$' "$log" || true)
 echo "clang_tidy.sh: $n file(s), $findings finding(s), $(( $(date +%s) - start )) s"
-rm -f "$log"
+rm -rf "$log" "$db"
 [ $rc -eq 0 ] || exit 1
