@@ -22,7 +22,9 @@ gating_reason: >
   moves the local poses), local ATE gate on / off: quick seeds 14/21/22/23 0.152/0.215,
   0.118/0.117, 0.202/0.176, 0.225/0.247 m; full seed 14 0.158/0.126 m. Not reliable either. With
   multipath 0.4 m and the window mode the gate is ahead in 5 of 6 runs but 2 % behind on this
-  seed's quick run (0.259 vs 0.254 m).
+  seed's quick run (0.259 vs 0.254 m). Session 10: with 20 s stops the anchor filter's ENU still
+  loses (full, white 1.537 vs 1.177 m; multipath 0.4 m 3.092 vs 1.918 m); the gate's win on the
+  local ATE with long stops, multipath and the window factors is campus_lowspeed_stops.
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   lookahead_m: 1.0
