@@ -60,8 +60,7 @@ db=$(mktemp -d)
 /usr/bin/python3 -c 'import json,re,sys
 db=json.load(open(sys.argv[1]))
 for e in db:
-    for k in ("command",):
-        if k in e: e[k]=re.sub(r"\s-include\s+\S*cmake_pch\.hxx|\s-Winvalid-pch", "", e[k])
+    if "command" in e: e["command"]=re.sub(r"\s-include\s+\S*cmake_pch\.hxx|\s-Winvalid-pch", "", e["command"])
     if "arguments" in e:
         a=e["arguments"]; out=[]; skip=False
         for i,x in enumerate(a):

@@ -9,7 +9,12 @@
 namespace gf::gnss {
 namespace {
 
-constexpr int kNumericColumns = 20;  // between tow_s and status
+// Columns between tow_s and status, counted from the header so the two cannot disagree.
+constexpr int numericColumns() {
+  int commas = 0;
+  for (const char* c = kSppCsvHeader; *c != '\0'; ++c) commas += *c == ',' ? 1 : 0;
+  return commas + 1 - 3;  // less gps_week, tow_s and status
+}
 
 double clockOf(const SppResult& r, GnssSystem s) {
   const auto it = r.clock_bias_m.find(s);
@@ -22,7 +27,7 @@ std::string sppCsvRow(const SppResult& r) {
   const WeekTow wt = toWeekTow(r.gps_time_s);
   if (!r.valid) {
     std::string nans;
-    for (int i = 0; i < kNumericColumns; ++i) nans += ",nan";
+    for (int i = 0; i < numericColumns(); ++i) nans += ",nan";
     return fmt::format("{},{:.3f}{},{}", wt.week, wt.tow_s, nans, r.status);
   }
   const double nan_v = NAN;

@@ -99,13 +99,13 @@ struct DopplerFactor {
   EnuReference ref_;
 };
 
-/// Clock bias-drift consistency between frames i and j (dt apart): b_j - b_i = (d_i + d_j)/2 dt.
 /// Variance (m^2) that a two-state receiver clock's bias gains over dt_s seconds: white frequency
 /// noise bias_rw (m/sqrt(s)) and random-walk frequency noise drift_rw (m/s/sqrt(s)).
 inline double clockBiasVariance(double dt_s, double bias_rw, double drift_rw) {
   return bias_rw * bias_rw * dt_s + drift_rw * drift_rw * dt_s * dt_s * dt_s / 3.0;
 }
 
+/// Clock bias-drift consistency between frames i and j (dt apart): b_j - b_i = (d_i + d_j)/2 dt.
 struct ClockBiasDriftFactor {
   ClockBiasDriftFactor(double dt_s, double sigma_m) : dt_(dt_s), inv_sigma_(1.0 / sigma_m) {}
   template <typename T>

@@ -1,8 +1,8 @@
 #include "estimator/gnss_fusion/sat_screening.hpp"
 
 #include <algorithm>
-#include <utility>
 #include <cmath>
+#include <utility>
 
 #include "estimator/gnss/sat_position.hpp"
 #include "estimator/gnss/spp_model.hpp"
