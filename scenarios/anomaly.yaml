@@ -19,7 +19,7 @@ faults:
 estimator:
   baselines: [wheel_odometry, no_anomaly_detection]
 checks:
-  accuracy: {ate_rmse_max: 0.10, align: se3}
+  accuracy: {ate_rmse_max: 0.10}
   # Issue #7: ATE <= 0.5x the same run without anomaly detection (paper: 0.07 vs 0.62 m).
   baselines: {must_beat: [wheel_odometry, no_anomaly_detection], tolerance: -0.5}
   detections:

@@ -34,7 +34,7 @@ estimator:
   baselines: [wheel_odometry, spp, no_gnss]
   set: {gnss.enable: true, gnss.pr_sigma_m: 0.3, gnss.huber_pr: 1.5}
 checks:
-  accuracy: {ate_pct_max: 1.0, align: se3}
+  accuracy: {ate_pct_max: 1.0}
   gnss: {growth_window_s: [20, 50], growth_must_beat: [no_gnss]}
 # --quick: 160x120 camera, first 55 s (through the few-satellite window).
 quick:

@@ -46,7 +46,7 @@ estimator:
   baselines: [wheel_odometry, spp_loose, no_lowspeed_gating]
   set: {gnss.enable: true, gnss.pr_sigma_m: 0.3, gnss.huber_pr: 1.5}
 checks:
-  accuracy: {ate_rmse_max: 0.63, align: se3}
+  accuracy: {ate_rmse_max: 0.63}
   # Issue #8: no GNSS measurement while the ground-truth horizontal body speed is < 0.3 m/s, on
   # >= 95 % of the GNSS epochs the fusion processed after its initialization (metrics.gnss.lowspeed;
   # docs/gnss-checks.md). fast_gated_max: a gate that always fired would pass the first bound.

@@ -41,7 +41,7 @@ estimator:
   baselines: [wheel_odometry, spp_loose, no_lowspeed_gating]
   set: {gnss.enable: true, gnss.pose_coupling: true, gnss.pr_sigma_m: 0.3, gnss.huber_pr: 1.5}
 checks:
-  accuracy: {ate_rmse_max: 0.63, align: se3}
+  accuracy: {ate_rmse_max: 0.63}
   baselines: {must_beat: [no_lowspeed_gating]}
   gnss: {lowspeed_gated_min: 0.95, fast_gated_max: 0.05}
 # --quick (CI): 160x120 camera, first 60 s (the first crawl and 20 s stop, and the fast part after).

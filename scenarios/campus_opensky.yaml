@@ -35,7 +35,7 @@ estimator:
 checks:
   # Measured full (seed 11, 2026-12-14): ENU RMSE 0.399 m (H 0.240, V 0.319) vs SPP 4.35 m and
   # spp_loose 1.73 m; local ATE 0.447 m (GNSS does not move the local poses).
-  accuracy: {ate_pct_max: 1.0, align: se3, enu_rmse_max: 1.0}
+  accuracy: {ate_pct_max: 1.0, enu_rmse_max: 1.0}
   # Issue #8: ENU RMSE below SPP's, and horizontal ENU drift lower than without GNSS: the
   # no_gnss local trajectory is placed in ENU by its first pose (truth position + yaw there, a
   # perfect start it could not have alone), both are graded by their horizontal RMSE over the

@@ -32,7 +32,7 @@ sensors:
 estimator:
   baselines: [wheel_odometry, gyro_wheel, imu_gyro_wheel]
 checks:
-  accuracy: {ate_rmse_max: 0.74, align: se3}
+  accuracy: {ate_rmse_max: 0.74}
   baselines: {must_beat: [wheel_odometry]}
 quick:
   duration: 20

@@ -24,7 +24,7 @@ faults:
 estimator:
   baselines: [wheel_odometry, eskf]
 checks:
-  accuracy: {ate_rmse_max: 0.22, align: se3}
+  accuracy: {ate_rmse_max: 0.22}
   init: {mode: wheel_dynamic, time_max_s: 1.5}
   baselines: {must_beat: [wheel_odometry]}
 quick:

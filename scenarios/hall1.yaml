@@ -19,7 +19,7 @@ route:
 estimator:
   baselines: [wheel_odometry, no_consistency_check]
 checks:
-  accuracy: {ate_rmse_max: 0.36, align: se3}
+  accuracy: {ate_rmse_max: 0.36}
   baselines: {must_beat: [wheel_odometry, no_consistency_check]}
   # Walking people (#7): consistency-check verdicts vs the sim's walker masks, per feature track
   # that entered a solve (scenarios/run/dynamic_eval.hpp, docs/dynamic-features.md; tracks on or

@@ -29,7 +29,7 @@ sensors:
 estimator:
   baselines: [wheel_odometry, no_anomaly_detection]
 checks:
-  accuracy: {ate_rmse_max: 2.28, align: se3}
+  accuracy: {ate_rmse_max: 2.28}
   baselines: {must_beat: [wheel_odometry]}
   detections:
     - {truth: wheel_invalid, event: wheel_anomaly, recall_min: 0.5, precision_min: 0.5}

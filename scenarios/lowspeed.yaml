@@ -21,7 +21,7 @@ route:
 estimator:
   baselines: [wheel_odometry]
 checks:
-  accuracy: {ate_rmse_max: 0.63, align: se3}
+  accuracy: {ate_rmse_max: 0.63}
   baselines: {must_beat: [wheel_odometry]}
   detections:
     - {truth: stationary, event: stationary, recall_min: 0.9, precision_min: 0.9}

@@ -9,7 +9,7 @@ seed: 10
 gating: true
 gating_reason: >
   quick run (seed 10, commit eb7271a): wheel_dynamic init at 0.467 s (aggressive: trailing 0.2 s median |gyro| > 1 rad/s during the spin-up), ATE 0.015 m meets 0.26 m and beats the ESKF (0.435 m). Full run (20 s): wheel_dynamic at 0.467 s, ATE 0.014 m, ESKF 1.765 m: passes, gating.
-robot: {x: -2, y: 0, yaw_deg: 0}
+robot: {x: 0, y: -0.5, yaw_deg: 0}   # zig-zags drift ~1.5 m to +y: clear of the columns (groundfusion check)
 route:
   commands:
     - {start: 0, end: 2, v: 0.4, omega: 1.5}
@@ -26,7 +26,7 @@ faults:
 estimator:
   baselines: [wheel_odometry, eskf]
 checks:
-  accuracy: {ate_rmse_max: 0.26, align: se3}
+  accuracy: {ate_rmse_max: 0.26}
   init: {mode: wheel_dynamic, time_max_s: 1.5}
   baselines: {must_beat: [eskf]}
 quick:

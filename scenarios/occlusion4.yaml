@@ -24,7 +24,7 @@ faults:
 estimator:
   baselines: [wheel_odometry, eskf]
 checks:
-  accuracy: {ate_rmse_max: 0.15, align: se3}
+  accuracy: {ate_rmse_max: 0.15}
   init: {mode: wheel_dynamic, time_max_s: 1.5}
   # Issue #7: visual factors rejoin within 1 s after the occlusion ends (first solve with landmarks)
   visual_rejoin: {after: occlusion, within_s: 1.0}

@@ -25,7 +25,7 @@ estimator:
   config: config/estimator.yaml
   baselines: [wheel_odometry, gyro_wheel, eskf, vio_no_wheel]
 checks:
-  accuracy: {ate_rmse_max: 0.10, ate_pct_max: 0.5, align: se3}
+  accuracy: {ate_rmse_max: 0.10, ate_pct_max: 0.5}
   init: {mode: visual, time_max_s: 1.5}
   baselines: {must_beat: [wheel_odometry, vio_no_wheel]}
   # #7: wheel-anomaly false alarms on a normal drive (no fault: every frame is outside faults)

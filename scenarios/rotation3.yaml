@@ -18,7 +18,7 @@ estimator:
 # The paper's check is the ATE bound alone: in pure rotation, wheel odometry's position is
 # exact by construction (quick run: 3e-5 m), so "beats wheel odometry" says nothing here.
 checks:
-  accuracy: {ate_rmse_max: 0.08, align: se3}
+  accuracy: {ate_rmse_max: 0.08}
 quick:
   duration: 12
   route:

@@ -21,7 +21,7 @@ sensors:
 estimator:
   baselines: [wheel_odometry, eskf]
 checks:
-  accuracy: {ate_rmse_max: 0.11, align: se3}
+  accuracy: {ate_rmse_max: 0.11}
   baselines: {must_beat: [wheel_odometry]}
 quick:
   duration: 16

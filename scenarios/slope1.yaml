@@ -16,7 +16,7 @@ sensors:
 estimator:
   baselines: [wheel_odometry, eskf]
 checks:
-  accuracy: {ate_rmse_max: 0.64, align: se3}
+  accuracy: {ate_rmse_max: 0.64}
   baselines: {must_beat: [wheel_odometry]}
 quick:
   duration: 30

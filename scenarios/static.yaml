@@ -18,7 +18,7 @@ faults:
 estimator:
   baselines: [wheel_odometry, no_anomaly_detection]
 checks:
-  accuracy: {ate_rmse_max: 0.01, align: se3}
+  accuracy: {ate_rmse_max: 0.01}
   # Issue #7: without anomaly handling (no_anomaly_detection: neither the anomaly check nor the
   # ZUPT's turning-wheel rule drops a wheel factor) >= 5x worse, i.e. ATE <= 0.2x the baseline's.
   # Seed 17, session 7: quick 0.0032 m vs 1.116 m, full 0.0049 m vs 1.912 m (paper: 0.01 vs 2.35).

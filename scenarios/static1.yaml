@@ -20,7 +20,7 @@ faults:
 estimator:
   baselines: [wheel_odometry, no_zupt]
 checks:
-  accuracy: {ate_rmse_max: 0.01, align: se3}
+  accuracy: {ate_rmse_max: 0.01}
   init: {mode: stationary, time_max_s: 1.0}
   baselines: {must_beat: [wheel_odometry]}
   detections:

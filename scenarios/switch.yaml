@@ -37,14 +37,25 @@ estimator:
   # the receiver's reported std plus 0.3 m / sin(el) of model error, Huber 1.5.
   set: {gnss.enable: true, gnss.pr_sigma_m: 0.3, gnss.huber_pr: 1.5}
 checks:
-  accuracy: {ate_rmse_max: 1.32, align: se3}
+  accuracy: {ate_rmse_max: 1.32}
   baselines: {must_beat: [spp_loose]}  # #8: better than a loosely-coupled SPP fusion
   # #8: gnss_degraded within 2 s after entering the hall, gnss_recovered within 5 s after
   # leaving it; "entering" = the first epoch at which at most 3 satellites at 30 deg or higher
   # (the estimator's default mask) reach the antenna (sim truth).
   gnss: {degraded_within_s: 2.0, recovered_within_s: 5.0, outage_min_elevation_deg: 30}
-# --quick (CI): 160x120 camera, first 45 s (through the door and into the hall).
+# --quick (CI): 160x120 camera, a shorter turn inside the hall so that the robot is out of the
+# door again at ~56 s and the recovery is timed (an outage open at the run's end is "not
+# measured", a failure).
 quick:
-  duration: 45
+  duration: 66
+  route:
+    lookahead_m: 1.0
+    waypoints:
+      - {x: 66.0, y: 0.0, speed: 1.0}
+      - {x: 76.0, y: 0.0, speed: 0.8}
+      - {x: 76.0, y: 3.0, speed: 0.6}
+      - {x: 73.0, y: 3.0, speed: 0.6}
+      - {x: 72.0, y: 0.0, speed: 0.6}
+      - {x: 60.0, y: 0.0, speed: 0.8}
   sensors:
     camera: {width: 160, height: 120}

@@ -33,7 +33,7 @@ checks:
   # Measured full (seed 12): ENU RMSE 0.476 m (H 0.338, V 0.335) vs SPP 18.3 m, spp_loose 6.20 m;
   # local ATE 0.430 m. NLOS satellite-epochs (update ran) rejected: quick 130 of 130, full 277 of
   # 277 (2026-12-14, where the full ENU RMSE was 0.525 m; LOS rejected 456 of 1202, 38 %).
-  accuracy: {ate_pct_max: 1.0, align: se3, enu_rmse_max: 1.0}
+  accuracy: {ate_pct_max: 1.0, enu_rmse_max: 1.0}
   # Issue #8: >= 80 % of the NLOS satellite-epochs of the sim's truth log (tracked, at epochs whose
   # anchor-filter update ran) rejected by the screening (metrics.gnss.nlos; docs/gnss-checks.md).
   gnss: {nlos_rejected_min: 0.8}

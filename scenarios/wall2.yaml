@@ -18,7 +18,7 @@ route:
 estimator:
   baselines: [wheel_odometry, eskf]
 checks:
-  accuracy: {ate_rmse_max: 0.12, align: se3}
+  accuracy: {ate_rmse_max: 0.12}
   init: {mode: wheel_dynamic, time_max_s: 1.5}
   baselines: {must_beat: [wheel_odometry]}
 quick:

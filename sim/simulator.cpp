@@ -44,6 +44,8 @@ const std::vector<WheelTruthSample>& Simulator::wheelTruth() const {
   return impl_->wheel_truth;
 }
 
+PhysicsAudit Simulator::physicsAudit() const { return impl_->auditor->audit(); }
+
 double Simulator::time() const { return toSec(std::max<TimeNs>(impl_->released_ns, 0)); }
 
 }  // namespace gf::sim

@@ -9,6 +9,7 @@
 #include "estimator/types/calibration.hpp"
 #include "estimator/types/measurements.hpp"
 #include "sim/sim_config.hpp"
+#include "sim/world/physics_audit_types.hpp"
 
 namespace gf::sim {
 
@@ -25,6 +26,7 @@ struct WheelTruthSample {
   TimeNs t_ns = 0;
   double rim_mps[2] = {0, 0};     // wheel spin rate * true radius (forward positive), m/s
   double ground_mps[2] = {0, 0};  // wheel-centre velocity along the body's heading, m/s
+  double lateral_mps[2] = {0, 0}; // ... across it (horizontal, left positive): a skid, m/s
   bool contact[2] = {false, false};  // the wheel's collision geom touches something
 };
 
@@ -70,6 +72,9 @@ class Simulator {
   /// Like takeTruth, for the wheel truth.
   void takeWheelTruth(std::vector<WheelTruthSample>& out);
   double time() const;  // s
+  /// What the physics did so far: unplanned robot contacts, stuck spans, the symptom of each
+  /// physical fault (sim/world/physics_audit.hpp).
+  PhysicsAudit physicsAudit() const;
 
  private:
   struct Impl;

@@ -31,6 +31,7 @@ void Simulator::Impl::build() {
   robot = std::make_unique<DiffDriveRobot>(m);
   wheel_probe = std::make_unique<WheelContactProbe>(m, robot->baseBodyId(), robot->wheelRadius());
   follower = std::make_unique<RouteFollower>(cfg.route);
+  auditor = std::make_unique<PhysicsAuditor>(m, robot->baseBodyId(), cfg.faults);
   dt_ns = toNs(m->opt.timestep);
   end_ns = toNs(cfg.duration_s);
   imu = std::make_unique<ImuModel>(cfg.imu, m->opt.timestep, cfg.seed);
@@ -92,6 +93,7 @@ void Simulator::Impl::physicsStep() {
   const Pose T_w_b = robot->T_w_b(d);
   const BodyCommand c = follower->update(toSec(t), T_w_b.p.x(), T_w_b.p.y(), yawOf(T_w_b.q),
                                          m->opt.timestep);
+  if (t <= end_ns) auditor->step(m, d, toSec(t), c.v_mps);
   robot->command(m, d, c.v_mps, c.omega_radps);
   mj_step2(m, d);
   warnings.check(d, toSec(t));
@@ -109,7 +111,10 @@ void Simulator::Impl::sampleState(TimeNs t) {
     s.v_w = robot->v_w(m, d);
     s.omega_b = robot->omega_b(m, d);
     truth.push_back(s);
-    if (t % 10000000 == 0) wheel_truth.push_back(wheel_probe->sample(m, d, t));
+    if (t % 10000000 == 0) {
+      wheel_truth.push_back(wheel_probe->sample(m, d, t));
+      auditor->wheel(wheel_truth.back(), s.v_w.head<2>().norm(), s.T_w_b.p.head<2>());
+    }
   }
   if (cfg.imu.enabled) sampleImu(t);
   if (cfg.wheel.enabled) {

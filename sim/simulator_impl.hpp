@@ -28,6 +28,7 @@
 #include "sim/simulator.hpp"
 #include "sim/world/fault_injector.hpp"
 #include "sim/world/mj_handles.hpp"
+#include "sim/world/physics_audit.hpp"
 #include "sim/world/warning_monitor.hpp"
 
 namespace gf::sim {
@@ -57,6 +58,7 @@ struct Simulator::Impl {
   std::vector<TruthSample> truth;
   std::unique_ptr<WheelContactProbe> wheel_probe;  // per-wheel contact truth
   std::vector<WheelTruthSample> wheel_truth;        // every 10 ms
+  std::unique_ptr<PhysicsAuditor> auditor;          // what the physics did (contacts, faults)
 
   TimeNs dt_ns = 0;             // physics step, ns
   TimeNs end_ns = 0;            // scenario duration, ns

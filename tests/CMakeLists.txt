@@ -66,6 +66,22 @@ add_test(NAME scenario.replay_identical
 set_tests_properties(scenario.replay_identical PROPERTIES LABELS scenario TIMEOUT 1200
                      ENVIRONMENT "GF_DATA_DIR=${CMAKE_SOURCE_DIR}")
 
+# Invalid worlds: a physical fault without effect and a route into a column exit 2 (`check` and
+# `run`), the corrected files are valid (label `scenario`, ~20 s).
+add_test(NAME scenario.invalid_runs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/invalid_runs.sh $<TARGET_FILE:groundfusion>
+                 ${CMAKE_BINARY_DIR}/runs/invalid_runs)
+set_tests_properties(scenario.invalid_runs PROPERTIES LABELS scenario TIMEOUT 600
+                     ENVIRONMENT "GF_DATA_DIR=${CMAKE_SOURCE_DIR}")
+
+# Monte-Carlo gates (label `montecarlo`, not in the default CI; hours on 2 cores): every
+# scenario at full size on 10 seeds; a gating scenario must pass on >= 9 of them.
+add_test(NAME montecarlo.full
+         COMMAND groundfusion suite ${CMAKE_SOURCE_DIR}/scenarios --seeds 10 --jobs 2
+                 --out ${CMAKE_BINARY_DIR}/runs/montecarlo)
+set_tests_properties(montecarlo.full PROPERTIES LABELS montecarlo TIMEOUT 172800
+                     ENVIRONMENT "GF_DATA_DIR=${CMAKE_SOURCE_DIR}")
+
 # ROS 1 bag export/import round trip (#12; only with GF_BUILD_ROS): rosbag info + Python rosbag
 # readback, and bag replay == dataset replay (label `scenario`, ~25 s).
 if(TARGET gf_ros)

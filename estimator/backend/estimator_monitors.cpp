@@ -288,7 +288,8 @@ bool Estimator::tryWheelDynamic() {
         {"reason", aggressive ? "aggressive_motion" : few ? "few_features" : dark ? "dark_images"
                    : unstable ? "unstable_tracks" : "visual_timeout"},
         {"mean_usable_features", feats}, {"track_survival", survival},
-        {"stable_usable", meanUsable(3)},  // the same, landmarks tracked over >= 3 window frames {"gyr_median_radps", gyr}, {"gyr_recent_radps", gyr_recent},
+        {"stable_usable", meanUsable(3)},  // the same, landmarks tracked over >= 3 window frames
+        {"gyr_median_radps", gyr}, {"gyr_recent_radps", gyr_recent},
         {"mean_intensity", lum},
         {"distance_m", r.distance_m}, {"tilt_deg", r.tilt_deg}, {"gravity_norm", r.gravity_norm},
         {"bg", {r.bg.x(), r.bg.y(), r.bg.z()}}});

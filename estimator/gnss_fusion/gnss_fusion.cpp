@@ -96,9 +96,12 @@ void GnssFusion::screenEpoch(Buffered& b, const Window& w, std::size_t i, double
   for (auto& [g, v] : res) b.clock_seed[g] = medianOf(std::move(v));
   const int usable = b.prepared.usable();
   degraded_.addEpoch(b.raw.t_ns, b.prepared.acquiring(), usable);
+  // pr_used: the pseudoranges that go into the window's factors (addFactors adds every usable
+  // satellite of an initialized, ungated epoch).
   emit(b.raw.t_ns, "gnss_epoch",
        {{"n_obs", b.raw.obs.size()}, {"n_used", usable}, {"rejected", counts},
-        {"gated", !initialized_ ? "not_initialized" : (gated ? "lowspeed" : "none")}});
+        {"gated", !initialized_ ? "not_initialized" : (gated ? "lowspeed" : "none")},
+        {"pr_used", initialized_ && !gated ? usable : 0}});
 }
 
 GnssFusion::FrameClock& GnssFusion::clockOf(const Frame& f) { return clocks_[f.id]; }

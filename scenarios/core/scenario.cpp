@@ -139,7 +139,8 @@ Scenario loadScenario(const std::string& path, bool quick, const std::vector<std
       c.accuracy.ate_pct_max < 0 && c.accuracy.enu_rmse_max < 0 &&
       c.init.mode.empty() && c.init.time_max_s < 0 && !c.visual_rejoin.enabled() && c.baselines.must_beat.empty() &&
       c.detections.empty() && !c.dynamic_features.enabled() && c.gnss.lowspeed_gated_min < 0 &&
-      c.gnss.fast_gated_max < 0 && c.gnss.nlos_rejected_min < 0 && c.gnss.enu_must_beat.empty() &&
+      c.gnss.fast_gated_max < 0 && c.gnss.nlos_rejected_min < 0 && c.gnss.los_rejected_max < 0 &&
+      c.gnss.degraded_within_s < 0 && c.gnss.recovered_within_s < 0 && c.gnss.enu_must_beat.empty() &&
       c.gnss.drift_must_beat.empty() && c.gnss.growth_must_beat.empty())
     top.fail(root, "key 'checks': expected at least one check (a scenario that cannot fail checks nothing)");
   const std::pair<const char*, const std::vector<std::string>*> compared[] = {

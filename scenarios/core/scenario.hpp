@@ -20,7 +20,7 @@ struct AccuracyCheck {
   double rpe_1m_max = -1;      // RPE translation RMSE over 1 m segments, m; < 0: not checked
   double enu_rmse_max = -1;    // GNSS: RMSE of trajectory_enu.tum vs groundtruth_enu.tum, no
                                // alignment (the frame is global), m; < 0: not checked
-  std::string align = "se3";   // se3 | sim3 | posyaw | none
+  std::string align = "posyaw";  // posyaw (4-DoF, the gauge of a gravity-aware estimator) | se3 | sim3 | none
 };
 
 struct InitCheck {
@@ -42,6 +42,12 @@ struct DetectionSpec {
   double precision_min = -1;     // per-frame precision bound
   double latency_max_s = -1;     // first detection after each truth onset, s
   double false_alarm_max = -1;   // share of flagged frames outside the truth
+  // Event level: a truth window is one event, detected when >= half of its frames are flagged.
+  double event_recall_min = -1;  // share of truth events detected
+  double false_events_per_min_max = -1;  // flagged spans outside every truth window, per minute
+  double min_duration_s = -1;    // shorter truth windows are no truth; < 0: 0.5 s for
+                                 // "stationary" (one-frame stills at command changes), else 0
+  double minDuration() const { return min_duration_s >= 0 ? min_duration_s : truth == "stationary" ? 0.5 : 0.0; }
   std::string key() const { return truth + "->" + event; }
 };
 
@@ -51,6 +57,7 @@ struct GnssCheck {
   double lowspeed_gated_min = -1;   // share of such epochs (fusion running) gated; < 0: not checked
   double fast_gated_max = -1;       // share of faster epochs gated for speed; < 0: not checked
   double nlos_rejected_min = -1;    // share of NLOS satellite-epochs (sim truth) rejected; < 0: not checked
+  double los_rejected_max = -1;     // share of line-of-sight satellite-epochs rejected; < 0: not checked
   std::vector<std::string> enu_must_beat;    // baselines whose ENU RMSE (no alignment) must be larger
   std::vector<std::string> drift_must_beat;  // local estimators (e.g. no_gnss) whose horizontal ENU
                                              // drift (placed by their first pose) must be larger
@@ -65,6 +72,8 @@ struct GnssCheck {
   double outage_min_s = 3.0;
   double degraded_within_s = -1;
   double recovered_within_s = -1;
+  // With degraded_within_s: at most this many gnss_degraded events outside every truth outage.
+  int degraded_false_max = 0;
 };
 
 /// Walking people (#7): the moving-consistency check against the sim's walker masks, per
@@ -84,6 +93,12 @@ struct VisualRejoinCheck {
 };
 
 struct Checks {
+  // Every check grades the camera frames from grade_from_s on (< 0: the init check's bound, or
+  // kDefaultGradeFrom without one); coverage: share of them with an estimated pose.
+  static constexpr double kDefaultGradeFrom = 1.5;  // s, the paper's initialization times (1.3-1.4 s)
+  double grade_from_s = -1;
+  double coverage_min = 0.95;
+  double gradeFrom() const { return grade_from_s >= 0 ? grade_from_s : init.time_max_s >= 0 ? init.time_max_s : kDefaultGradeFrom; }
   AccuracyCheck accuracy;
   InitCheck init;
   VisualRejoinCheck visual_rejoin;

@@ -135,6 +135,8 @@ void parseFaults(const YAML::Node& list, const std::string& file, double duratio
 }
 
 void parseChecks(StrictMap m, Checks& out) {
+  m.getInRange("grade_from_s", out.grade_from_s, 0.0, 36000.0);
+  m.getInRange("coverage_min", out.coverage_min, 0.0, 1.0);
   if (m.has("accuracy")) {
     StrictMap a = m.child("accuracy");
     out.accuracy.enabled = true;
@@ -180,6 +182,9 @@ void parseChecks(StrictMap m, Checks& out) {
       d.getInRange("precision_min", spec.precision_min, 0.0, 1.0);
       d.getInRange("latency_max_s", spec.latency_max_s, 0.0, 1e6);
       d.getInRange("false_alarm_max", spec.false_alarm_max, 0.0, 1.0);
+      d.getInRange("event_recall_min", spec.event_recall_min, 0.0, 1.0);
+      d.getInRange("false_events_per_min_max", spec.false_events_per_min_max, 0.0, 1e6);
+      d.getInRange("min_duration_s", spec.min_duration_s, 0.0, 1e6);
       d.finish();
       out.detections.push_back(spec);
     }
@@ -197,6 +202,7 @@ void parseChecks(StrictMap m, Checks& out) {
   g.getInRange("lowspeed_gated_min", out.gnss.lowspeed_gated_min, 0.0, 1.0);
   g.getInRange("fast_gated_max", out.gnss.fast_gated_max, 0.0, 1.0);
   g.getInRange("nlos_rejected_min", out.gnss.nlos_rejected_min, 0.0, 1.0);
+  g.getInRange("los_rejected_max", out.gnss.los_rejected_max, 0.0, 1.0);
   g.getStrings("enu_must_beat", out.gnss.enu_must_beat);
   g.getStrings("drift_must_beat", out.gnss.drift_must_beat);
   if (g.has("growth_window_s")) {
@@ -212,6 +218,7 @@ void parseChecks(StrictMap m, Checks& out) {
   g.getInRange("outage_min_s", out.gnss.outage_min_s, 0.0, 1e6);
   g.getInRange("degraded_within_s", out.gnss.degraded_within_s, 0.0, 1e6);
   g.getInRange("recovered_within_s", out.gnss.recovered_within_s, 0.0, 1e6);
+  g.getInRange("degraded_false_max", out.gnss.degraded_false_max, 0, 1000000);
   if (!out.gnss.growth_must_beat.empty() && out.gnss.growth_t0_s < 0)
     g.fail(g.node(), "key 'checks.gnss.growth_must_beat': needs growth_window_s");
   g.finish();

@@ -1,7 +1,10 @@
 #include "scenarios/eval/trajectory_eval.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+
+#include <Eigen/Eigenvalues>
 
 #include "estimator/io/strict_yaml.hpp"
 #include "scenarios/eval/association.hpp"
@@ -60,6 +63,29 @@ void absoluteErrors(EvalResult& r) {
   r.ate_rot_deg = computeStats(std::move(er));
 }
 
+/// Spread of the truth about the axis the alignment's rotation is least determined by, m (see
+/// EvalOptions::ill_posed_leverage_deg).
+double leverSpread(const std::vector<Eigen::Vector3d>& gt, AlignMode mode) {
+  Eigen::Vector3d mu = Eigen::Vector3d::Zero();
+  for (const auto& p : gt) mu += p;
+  mu /= static_cast<double>(gt.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& p : gt) cov += (p - mu) * (p - mu).transpose();
+  cov /= static_cast<double>(gt.size());
+  if (mode == AlignMode::POSYAW) return std::sqrt(std::max(0.0, cov(0, 0) + cov(1, 1)));
+  const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvalues();  // ascending
+  return std::sqrt(std::max(0.0, ev(0) + ev(1)));
+}
+
+void rpes(EvalResult& r, const EvalOptions& options) {
+  for (double d : options.rpe_distances)
+    r.rpe.push_back(relativePoseError(r.gt_matched, r.est_aligned, RpeUnit::Metres, d,
+                                      options.rpe_pairing, options.rpe_rel_tol));
+  for (double d : options.rpe_deltas_s)
+    r.rpe.push_back(relativePoseError(r.gt_matched, r.est_aligned, RpeUnit::Seconds, d,
+                                      options.rpe_pairing, options.rpe_rel_tol));
+}
+
 }  // namespace
 
 EvalResult evaluate(const std::vector<StampedPose>& gt, const std::vector<StampedPose>& est,
@@ -89,17 +115,23 @@ EvalResult evaluate(const std::vector<StampedPose>& gt, const std::vector<Stampe
     r.alignment = alignFromOrientations(pe, pg, options.align == AlignMode::POSYAW);
     r.rotation_from_orientations = true;
   }
+  const double spread = leverSpread(positions(a.gt), options.align);
   r.gt_matched = std::move(a.gt);
   r.est_aligned.reserve(a.est.size());
   for (const auto& e : a.est) r.est_aligned.push_back({e.t, r.alignment.apply(e.T)});
   absoluteErrors(r);
-
-  for (double d : options.rpe_distances)
-    r.rpe.push_back(relativePoseError(r.gt_matched, r.est_aligned, RpeUnit::Metres, d,
-                                      options.rpe_pairing, options.rpe_rel_tol));
-  for (double d : options.rpe_deltas_s)
-    r.rpe.push_back(relativePoseError(r.gt_matched, r.est_aligned, RpeUnit::Seconds, d,
-                                      options.rpe_pairing, options.rpe_rel_tol));
+  if (options.align != AlignMode::NONE && !r.rotation_from_orientations) {
+    // A yaw trades only against horizontal error; a full rotation against all of it.
+    double sq = 0;
+    for (std::size_t i = 0; i < r.gt_matched.size(); ++i) {
+      const Eigen::Vector3d e = r.est_aligned[i].T.p - r.gt_matched[i].T.p;
+      sq += options.align == AlignMode::POSYAW ? e.head<2>().squaredNorm() : e.squaredNorm();
+    }
+    const double residual = std::sqrt(sq / static_cast<double>(std::max<std::size_t>(1, r.gt_matched.size())));
+    r.rotation_leverage_deg = std::atan2(residual, spread) * 180.0 / M_PI;
+    r.alignment_ill_posed = r.rotation_leverage_deg > options.ill_posed_leverage_deg;
+  }
+  rpes(r, options);
   return r;
 }
 

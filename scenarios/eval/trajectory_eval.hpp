@@ -30,6 +30,12 @@ struct EvalOptions {
   RpePairing rpe_pairing = RpePairing::FirstBeyond;  // KITTI/OpenVINS; Nearest = evo all_pairs
   double rpe_rel_tol = 0.1;                      // relative delta tolerance (Nearest only)
   double degenerate_extent_m = 0.01;             // m, below: rotation from orientations (SE3/POSYAW)
+  // The fit is ill-posed when its rotation is poorly determined: rotating by atan(residual RMS /
+  // the truth's spread about the least-determined axis) costs no more than the residual itself
+  // (SE3/SIM3: the whole residual against the spread across the principal direction, so a
+  // straight route leaves the roll about it free; POSYAW: the horizontal residual against the
+  // horizontal spread about the centroid). Above this, deg: ill-posed.
+  double ill_posed_leverage_deg = 3.0;
 };
 
 struct EvalResult {
@@ -44,6 +50,10 @@ struct EvalResult {
 
   Sim3 alignment;                  // p_gt ≈ s R p_est + t
   bool rotation_from_orientations = false;  // degenerate geometry: see evaluate()
+  double rotation_leverage_deg = 0;  // see EvalOptions::ill_posed_leverage_deg (0 for NONE or
+                                     // a rotation from the orientations)
+  bool alignment_ill_posed = false;  // rotation_leverage_deg above the bound: the fit may have
+                                     // absorbed error; the rotation ATE means nothing
   ErrorStats ate_trans_m;          // ATE translation, m
   ErrorStats ate_rot_deg;          // ATE rotation, deg
   std::vector<RpeResult> rpe;      // distance segments first, then time deltas

@@ -56,6 +56,8 @@ nlohmann::json EvalResult::toJson() const {
   j["matched_duration_s"] = matched_duration_s;
   j["alignment"] = alignmentJson(alignment, options.align);
   j["alignment"]["rotation_from_orientations"] = rotation_from_orientations;
+  j["alignment"]["rotation_leverage_deg"] = rotation_leverage_deg;
+  j["alignment"]["ill_posed"] = alignment_ill_posed;
   j["ate"] = {{"translation_m", ate_trans_m.toJson()}, {"rotation_deg", ate_rot_deg.toJson()}};
   j["rpe"] = nlohmann::json::array();
   for (const auto& r : rpe) j["rpe"].push_back(rpeJson(r));
@@ -73,6 +75,9 @@ std::string EvalResult::table() const {
                      est_poses, matched, interpolated);
   if (rotation_from_orientations)
     out += "  note       ground truth is a point or a line: alignment rotation from orientations\n";
+  if (alignment_ill_posed)
+    out += fmt::format("  note       ill-posed alignment: rotating the fit by {:.1f} deg costs no more than the "
+                       "residual; the rotation ATE means nothing\n", rotation_leverage_deg);
   out += fmt::format("  length     gt {:.3f} m; matched part {:.3f} m over {:.3f} s\n",
                      gt_length_m, matched_length_m, matched_duration_s);
   out += fmt::format("  alignment  scale {:.6f}, t [{:.4f} {:.4f} {:.4f}] m, yaw {:.3f} deg, "

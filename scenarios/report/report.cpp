@@ -53,12 +53,20 @@ void writePlots(const std::string& run_dir, const RunRecord& rec, const eval::Ev
 
 void writeReport(const std::string& path, const Scenario& s, const nlohmann::json& r, bool with_plots) {
   std::ostringstream o;
+  const nlohmann::json& validity = r["validity"];
+  const bool invalid = validity["valid"] == false;
   o << "# Scenario `" << s.name << "`" << (s.quick ? " (quick)" : "") << "\n\n"
     << s.description << "\n\n"
-    << "**Verdict: " << (r["passed"].get<bool>() ? "PASSED" : "FAILED") << "**  (seed " << s.sim.seed
+    << "**Verdict: " << (invalid ? "INVALID" : r["passed"].get<bool>() ? "PASSED" : "FAILED") << "**  (seed " << s.sim.seed
     << ", world `" << s.world << "`, " << s.sim.duration_s << " s"
     << (s.gating ? "" : ", non-gating: " + s.gating_reason) << ")\n\n"
-    << "## Checks\n\n| check | value | bound | result | detail |\n|---|---|---|---|---|\n";
+    << "## Physical validity\n\n"
+    << (!validity["measured"].get<bool>() ? "Not measured (a recorded dataset without validity.json).\n"
+        : invalid ? "The world did not do what the scenario declares; the checks below are not a verdict:\n"
+                  : "Valid: no unplanned contact, never stuck, every physical fault had an effect.\n");
+  for (const auto& p : validity["problems"]) o << "- " << p.get<std::string>() << "\n";
+  for (const auto& e : validity["fault_effects"]) o << "- " << e.get<std::string>() << "\n";
+  o << "\n## Checks\n\n| check | value | bound | result | detail |\n|---|---|---|---|---|\n";
   for (const auto& c : r["checks"])
     o << "| " << c["name"].get<std::string>() << " | " << num(c["value"]) << " | " << num(c["bound"])
       << " | " << (c["passed"].get<bool>() ? "pass" : "**FAIL**") << " | " << c["detail"].get<std::string>() << " |\n";
@@ -68,6 +76,20 @@ void writeReport(const std::string& path, const Scenario& s, const nlohmann::jso
   o << "| **estimator** | " << num(r["metrics"]["ate_rmse_m"]) << " | " << num(r["metrics"]["drift_pct"]) << " |\n";
   for (const auto& [k, v] : r["baselines"].items())
     o << "| " << k << " | " << num(v["ate_rmse_m"]) << " | " << num(v["drift_pct"]) << " |\n";
+  o << "\n## Gauges (ATE RMSE [m] / rotation ATE [deg]; ill-posed fits marked)\n\n"
+       "| trajectory | posyaw (4-DoF) | se3 (6-DoF) |\n|---|---|---|\n";
+  const auto gauge = [&](const nlohmann::json& a) {
+    std::string cells;
+    for (const char* m : {"posyaw", "se3"}) {
+      const nlohmann::json& g = a.contains(m) ? a[m] : nlohmann::json::object();
+      cells += " | " + num(g.value("ate_rmse_m", nlohmann::json())) + " / " + num(g.value("ate_rot_rmse_deg", nlohmann::json())) +
+               (g.value("alignment_ill_posed", false) ? " (ill-posed)" : "");
+    }
+    return cells + " |\n";
+  };
+  if (r["metrics"].contains("ate_by_alignment")) o << "| **estimator**" << gauge(r["metrics"]["ate_by_alignment"]);
+  for (const auto& [k, v] : r["baselines"].items())
+    if (v.contains("ate_by_alignment")) o << "| " << k << gauge(v["ate_by_alignment"]);
   o << "\n## Timing\n\n| measure | value |\n|---|---|\n";
   for (const auto& [k, v] : r["timing"].items()) o << "| " << k << " | " << num(v) << " |\n";
   if (with_plots) {

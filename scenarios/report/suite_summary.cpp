@@ -48,9 +48,17 @@ std::string junit(const std::vector<SuiteEntry>& entries) {
     const auto checks = e.results.is_object() ? e.results["checks"] : nlohmann::json::array();
     int failures = 0;
     for (const auto& c : checks) failures += c["passed"].get<bool>() ? 0 : 1;
-    if (!e.results.is_object()) failures = 1;
+    const bool invalid = e.results.is_object() && e.results.contains("validity") &&
+                         e.results["validity"]["valid"] == false;
+    if (!e.results.is_object() || invalid) failures += 1;
     o << fmt::format("  <testsuite name=\"{}\" tests=\"{}\" failures=\"{}\">\n", xmlEscape(name),
-                     std::max<std::size_t>(1, checks.size()), failures);
+                     std::max<std::size_t>(1, checks.size() + (invalid ? 1 : 0)), failures);
+    if (invalid) {
+      std::string why;
+      for (const auto& p : e.results["validity"]["problems"]) why += (why.empty() ? "" : "; ") + p.get<std::string>();
+      o << fmt::format("    <testcase name=\"validity\" classname=\"{}\"><failure message=\"invalid run: {}\"/></testcase>\n",
+                       xmlEscape(name), xmlEscape(why));
+    }
     if (!e.results.is_object())
       o << fmt::format("    <testcase name=\"run\" classname=\"{}\"><error message=\"run exited {} without results.json\"/></testcase>\n",
                        xmlEscape(name), e.exit_code);
@@ -84,7 +92,10 @@ std::string markdown(const std::vector<SuiteEntry>& entries, double wall_s, int 
     const auto& ate = r["metrics"]["ate_rmse_m"];
     const auto& mode = r["metrics"]["init_mode"];
     o << "| " << r.value("scenario", "") << " | " << (e.gating ? "yes" : "no") << " | "
-      << (r["passed"].get<bool>() ? "pass" : "**FAIL**") << " | "
+      << (r.contains("validity") && r["validity"]["valid"] == false ? "**INVALID**"
+          : r["passed"].get<bool>()                                  ? "pass"
+                                                                     : "**FAIL**")
+      << " | "
       << (ate.is_number() ? fmt::format("{:.3f}", ate.get<double>()) : "—") << " | "
       << (mode.is_string() ? mode.get<std::string>() : "—") << " | " << failed << " |\n";
   }

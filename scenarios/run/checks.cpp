@@ -72,22 +72,36 @@ void outageChecks(const GnssCheck& c, const nlohmann::json& o, const std::string
                                                 : "outages graded " + at(counts, {"graded"}).dump() + ", missed " +
                                                       at(counts, {"missed"}).dump() + ", not recovered " +
                                                       at(counts, {"not_recovered"}).dump();
+  const nlohmann::json tol = at(o, {"early_tolerance_s"});
+  const double early = tol.is_number() ? tol.get<double>() : 0.0;
+  // An event before its truth epoch (beyond one frame) is an early guess, not a fast detection.
+  const auto notEarly = [&](const char* name, const char* key) {
+    const nlohmann::json v = at(o, {key});
+    CheckResult r{name, v, -early, v.is_number() && v.get<double>() >= -early, ""};
+    r.detail = v.is_number() ? fmt::format("earliest delay {:.3f} s {} -{:.3f} s (one frame)", v.get<double>(),
+                                           r.passed ? ">=" : "<", early)
+                             : "not measured";
+    r.detail += " (" + why + ")";
+    out.push_back(r);
+  };
   if (c.degraded_within_s >= 0) {
     out.push_back(upperBound("gnss.degraded_within_s", at(o, {"entry_delay_max_s"}), c.degraded_within_s, "s"));
     out.back().detail += " (" + why + ")";
+    notEarly("gnss.degraded_not_early", "entry_delay_min_s");
+    const nlohmann::json f = at(counts, {"degraded_outside_outages"});
+    CheckResult r{"gnss.degraded_false_events", f, c.degraded_false_max,
+                  f.is_number() && f.get<int>() <= c.degraded_false_max, ""};
+    r.detail = f.is_number() ? fmt::format("{} gnss_degraded events outside every truth outage {} {}", f.get<int>(),
+                                           r.passed ? "<=" : ">", c.degraded_false_max)
+                             : "not measured (" + why + ")";
+    out.push_back(r);
   }
   if (c.recovered_within_s < 0) return;
-  const nlohmann::json v = at(o, {"exit_delay_max_s"});
-  // No exit delay, yet an outage graded, none missed or unrecovered: the only one is still open.
-  const bool none_ended = v.is_null() && at(counts, {"open_at_run_end"}) == 1 &&
-                          at(counts, {"not_recovered"}) == 0 && at(counts, {"missed"}) == 0;
-  if (none_ended) {  // every outage lasts to the run's end (a short run): nothing to recover from
-    out.push_back({"gnss.recovered_within_s", v, c.recovered_within_s, true,
-                   "not applicable: every outage lasts to the end of the run (" + why + ")"});
-    return;
-  }
-  out.push_back(upperBound("gnss.recovered_within_s", v, c.recovered_within_s, "s"));
+  // An outage that lasts to the run's end has no exit to time: exit_delay_max_s is null and the
+  // check says "not measured" (fails), so a scenario that checks recovery must leave the outage.
+  out.push_back(upperBound("gnss.recovered_within_s", at(o, {"exit_delay_max_s"}), c.recovered_within_s, "s"));
   out.back().detail += " (" + why + ")";
+  notEarly("gnss.recovered_not_early", "exit_delay_min_s");
 }
 
 void gnssChecks(const GnssCheck& c, const nlohmann::json& metrics, const nlohmann::json& baselines,
@@ -111,6 +125,11 @@ void gnssChecks(const GnssCheck& c, const nlohmann::json& metrics, const nlohman
   }
   if (c.nlos_rejected_min >= 0)
     out.push_back(lowerBound("gnss.nlos_rejected_share", at(g, {"nlos_rejected_share"}), c.nlos_rejected_min, nlos));
+  if (c.los_rejected_max >= 0) {
+    out.push_back(upperBound("gnss.los_rejected_share", at(g, {"los_rejected_share"}), c.los_rejected_max, ""));
+    out.back().detail += "(" + n(nl, "los_rejected") + " of " + n(nl, "los_sat_epochs") +
+                         " line-of-sight satellite-epochs rejected)";
+  }
   outageChecks(c, at(g, {"outage"}), g.is_null() ? none : "", out);
   for (const auto& b : c.enu_must_beat) {  // an estimator variant's ENU trajectory is "<name>_enu"
     const std::string key = baselines.contains(b + "_enu") ? b + "_enu" : b;
@@ -143,6 +162,13 @@ std::vector<CheckResult> evaluateChecks(const Checks& checks, const nlohmann::js
     out.push_back(upperBound("accuracy.rpe_1m_m", field(metrics, "rpe_1m_m"), a.rpe_1m_max, "m"));
   if (a.enu_rmse_max >= 0)
     out.push_back(upperBound("accuracy.enu_rmse_m", field(metrics, "enu_rmse_m"), a.enu_rmse_max, "m"));
+  if (field(metrics, "alignment_ill_posed") == true)  // said beside every aligned figure
+    for (auto& r : out)
+      if (r.name.rfind("accuracy.", 0) == 0 && r.name != "accuracy.enu_rmse_m")
+        r.detail += fmt::format(" (ill-posed {} alignment: a {:.1f} deg rotation of the fit costs no more than the "
+                                "residual, so the fit may have absorbed error)",
+                                field(metrics, "align").get<std::string>(),
+                                field(metrics, "alignment_rotation_leverage_deg").get<double>());
   if (!checks.init.mode.empty()) {
     const auto mode = field(metrics, "init_mode");
     CheckResult r{"init.mode", mode, checks.init.mode, false, ""};
@@ -177,6 +203,16 @@ std::vector<CheckResult> evaluateChecks(const Checks& checks, const nlohmann::js
     if (d.latency_max_s >= 0) out.push_back(upperBound(base + ".latency_s", field(det, "latency_s"), d.latency_max_s, "s"));
     if (d.false_alarm_max >= 0)
       out.push_back(upperBound(base + ".false_alarm_rate", field(det, "false_alarm_rate"), d.false_alarm_max, ""));
+    if (d.event_recall_min >= 0) {
+      lower("event_recall", d.event_recall_min);
+      out.back().detail += " (" + field(det, "events_detected").dump() + " of " + field(det, "events").dump() +
+                           " events with >= half their frames flagged)";
+    }
+    if (d.false_events_per_min_max >= 0) {
+      out.push_back(upperBound(base + ".false_events_per_min", field(det, "false_events_per_min"),
+                               d.false_events_per_min_max, "/min"));
+      out.back().detail += " (" + field(det, "false_events").dump() + " flagged spans outside the truth)";
+    }
   }
   for (const auto& name : checks.baselines.must_beat) {
     const auto ours = field(metrics, "ate_rmse_m");
@@ -197,6 +233,14 @@ std::vector<CheckResult> evaluateChecks(const Checks& checks, const nlohmann::js
   }
   gnssChecks(checks.gnss, metrics, baselines, out);
   dynamicFeatureChecks(checks.dynamic_features, metrics, out);
+  {  // always: an estimator that outputs nothing for a span cannot pass on the rest
+    const nlohmann::json cov = at(metrics, {"coverage", "share"});
+    CheckResult r = lowerBound("coverage", cov, checks.coverage_min,
+                               at(metrics, {"coverage", "frames_with_pose"}).dump() + " of " +
+                                   at(metrics, {"coverage", "frames"}).dump() + " camera frames from " +
+                                   at(metrics, {"coverage", "from_s"}).dump() + " s with an estimated pose");
+    out.push_back(r);
+  }
   return out;
 }
 

@@ -12,6 +12,8 @@ class DatasetSource : public MeasurementSource {
   explicit DatasetSource(const std::string& dir) : reader_(dir), total_(reader_.count()) {
     const std::filesystem::path labels = std::filesystem::path(dir) / "labels.csv";
     if (std::filesystem::exists(labels)) labels_ = labels.string();
+    const std::filesystem::path validity = std::filesystem::path(dir) / "validity.json";
+    if (std::filesystem::exists(validity)) validity_ = validity.string();
     const std::string gt = reader_.groundTruthPath();
     if (!gt.empty()) truth_ = readTum(gt);
     for (const auto& f : reader_.faults()) faults_.push_back({f.type, f.start_s, f.end_s});
@@ -29,6 +31,7 @@ class DatasetSource : public MeasurementSource {
   std::vector<sim::FaultEvent> faults() const override { return faults_; }
   double progress() const override { return total_ ? double(delivered_) / double(total_) : 1.0; }
   std::string labelsPath() const override { return labels_; }
+  std::string validityPath() const override { return validity_; }
 
  private:
   DatasetReader reader_;
@@ -36,6 +39,7 @@ class DatasetSource : public MeasurementSource {
   std::vector<StampedPose> truth_;
   std::vector<sim::FaultEvent> faults_;
   std::string labels_;  // empty: the dataset has no labels.csv
+  std::string validity_;  // empty: the dataset has no validity.json
 };
 
 }  // namespace

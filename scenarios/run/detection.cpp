@@ -39,10 +39,17 @@ std::vector<bool> flaggedFrames(const std::string& event, const std::vector<doub
 }  // namespace
 
 nlohmann::json DetectionResult::toJson() const {
+  const auto ratio = [](double v) { return v < 0 ? nlohmann::json() : nlohmann::json(v); };
+  nlohmann::json lat = nlohmann::json::array();
+  for (double l : event_latency_s) lat.push_back(ratio(l));
   return {{"truth_frames", truth_frames}, {"flagged_frames", flagged_frames}, {"hits", hits},
-          {"false_alarms", false_alarms}, {"recall", recall}, {"precision", precision},
-          {"false_alarm_rate", false_alarm_rate},
-          {"latency_s", latency_s < 0 ? nlohmann::json() : nlohmann::json(latency_s)}};
+          {"false_alarms", false_alarms}, {"recall", ratio(recall)}, {"precision", ratio(precision)},
+          {"false_alarm_rate", ratio(false_alarm_rate)}, {"latency_s", ratio(latency_s)},
+          {"frames_not_graded", frames_not_graded}, {"truth_frames_not_graded", truth_frames_not_graded},
+          {"frames_before_init", frames_before_init}, {"truth_frames_before_init", truth_frames_before_init},
+          {"events", events}, {"events_detected", events_detected}, {"events_too_short", events_too_short},
+          {"event_recall", ratio(event_recall)}, {"event_latency_s", lat}, {"false_events", false_events},
+          {"false_events_per_min", ratio(false_events_per_min)}};
 }
 
 void StillWindows::add(const StampedPose& p) {
@@ -88,29 +95,104 @@ std::vector<std::pair<double, double>> truthWindows(const std::string& truth,
   return truthWindows(truth, faults, still.windows());
 }
 
-DetectionResult gradeDetection(const DetectionSpec& spec, const std::vector<double>& frames,
-                               const std::vector<Event>& events,
-                               const std::vector<std::pair<double, double>>& truth) {
-  DetectionResult r;
-  const auto flag = flaggedFrames(spec.event, frames, events);
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    const bool is_truth = inside(truth, frames[i]);
-    r.truth_frames += is_truth;
-    r.other_frames += !is_truth;
-    r.flagged_frames += flag[i];
-    r.hits += is_truth && flag[i];
-    r.false_alarms += !is_truth && flag[i];
+namespace {
+
+using Windows = std::vector<std::pair<double, double>>;
+
+/// Truth windows of at least min_s, clipped to start at from_s; `too_short` counts the others.
+Windows gradedEvents(const Windows& truth, double min_s, double from_s, int& too_short) {
+  Windows out;
+  for (const auto& [a, b] : truth) {
+    if (b - a < min_s) {
+      ++too_short;
+      continue;
+    }
+    if (b > from_s) out.emplace_back(std::max(a, from_s), b);
   }
-  r.recall = r.truth_frames ? double(r.hits) / r.truth_frames : 0.0;
-  r.precision = r.flagged_frames ? double(r.hits) / r.flagged_frames : 0.0;
-  r.false_alarm_rate = r.other_frames ? double(r.false_alarms) / r.other_frames : 0.0;
-  for (const auto& [a, b] : truth) {  // worst first-detection latency over the windows
+  return out;
+}
+
+/// Per event: detected (>= half its frames flagged) and the first flagged frame's delay.
+void gradeEvents(const Windows& ev, const std::vector<double>& frames, const std::vector<bool>& flag,
+                 DetectionResult& r) {
+  for (const auto& [a, b] : ev) {
+    int n = 0, hit = 0;
     double first = -1;
-    for (std::size_t i = 0; i < frames.size() && first < 0; ++i)
-      if (frames[i] >= a && frames[i] < b && flag[i]) first = frames[i] - a;
-    if (first < 0) { r.latency_s = -1; break; }
-    r.latency_s = std::max(r.latency_s, first);
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      if (frames[i] < a || frames[i] >= b) continue;
+      ++n;
+      hit += flag[i];
+      if (flag[i] && first < 0) first = frames[i] - a;
+    }
+    ++r.events;
+    r.events_detected += n > 0 && 2 * hit >= n;
+    r.event_latency_s.push_back(first);
   }
+  if (r.events > 0) r.event_recall = double(r.events_detected) / r.events;
+}
+
+/// Runs of flagged graded frames that touch no truth window.
+int falseEvents(const std::vector<double>& frames, const std::vector<bool>& flag, const std::vector<bool>& graded,
+                const std::vector<bool>& is_truth) {
+  int n = 0;
+  bool open = false, touches = false;
+  for (std::size_t i = 0; i <= frames.size(); ++i) {
+    const bool on = i < frames.size() && graded[i] && flag[i];
+    if (on) {
+      touches = touches || is_truth[i];
+      open = true;
+      continue;
+    }
+    if (open && !touches) ++n;
+    open = touches = false;
+  }
+  return n;
+}
+
+}  // namespace
+
+DetectionResult gradeDetection(const DetectionSpec& spec, const std::vector<double>& frames,
+                               const std::vector<Event>& events, const std::vector<std::pair<double, double>>& truth_in,
+                               const GradingSpan& span) {
+  DetectionResult r;
+  const Windows truth = gradedEvents(truth_in, spec.minDuration(), -1e300, r.events_too_short);
+  const auto flag = flaggedFrames(spec.event, frames, events);
+  std::vector<bool> graded(frames.size()), is_truth(frames.size());
+  double outside_s = 0;
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    is_truth[i] = inside(truth, frames[i]);
+    graded[i] = frames[i] >= span.from_s;
+    if (!graded[i]) {
+      ++r.frames_not_graded;
+      r.truth_frames_not_graded += is_truth[i];
+      continue;
+    }
+    if (span.init_s < 0 || frames[i] < span.init_s) {
+      ++r.frames_before_init;
+      r.truth_frames_before_init += is_truth[i];
+    }
+    r.truth_frames += is_truth[i];
+    r.other_frames += !is_truth[i];
+    r.flagged_frames += flag[i];
+    r.hits += is_truth[i] && flag[i];
+    r.false_alarms += !is_truth[i] && flag[i];
+    if (!is_truth[i] && i + 1 < frames.size()) outside_s += frames[i + 1] - frames[i];
+  }
+  if (r.truth_frames) r.recall = double(r.hits) / r.truth_frames;
+  if (r.flagged_frames) r.precision = double(r.hits) / r.flagged_frames;
+  if (r.other_frames) r.false_alarm_rate = double(r.false_alarms) / r.other_frames;
+  int ignored = 0;
+  const Windows ev = gradedEvents(truth, 0.0, span.from_s, ignored);
+  gradeEvents(ev, frames, flag, r);
+  for (const double l : r.event_latency_s) {  // worst first-detection latency over the events
+    if (l < 0) {
+      r.latency_s = -1;
+      break;
+    }
+    r.latency_s = std::max(r.latency_s, l);
+  }
+  r.false_events = falseEvents(frames, flag, graded, is_truth);
+  if (outside_s > 0) r.false_events_per_min = r.false_events / (outside_s / 60.0);
   return r;
 }
 

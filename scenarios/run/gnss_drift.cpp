@@ -128,9 +128,13 @@ nlohmann::json errorGrowthMetrics(const std::vector<StampedPose>& truth, const s
       return nlohmann::json{{"growth_m", nullptr}, {"error", "no poses across the window"}};
     return nlohmann::json{{"h_error_start_m", e0}, {"h_error_end_m", e1}, {"growth_m", e1 - e0}};
   };
+  // The estimator is placed like the baselines (truth position and yaw at the window start), so
+  // its growth and theirs start from the same zero error; its error as it is comes beside it.
   Placement enu;
   enu.ok = true;  // already in ENU
-  out["estimator"] = one(est_enu, enu);
+  out["estimator"] = one(est_enu, placementAt(truth, est_enu, t0));
+  out["estimator"]["placement"] = "truth position and yaw at the window start";
+  out["estimator"]["as_is"] = one(est_enu, enu);
   for (const auto& [name, traj] : locals) {
     nlohmann::json b = one(traj, placementAt(truth, traj, t0));
     b["placement"] = "truth position and yaw at the window start";
@@ -145,7 +149,8 @@ nlohmann::json gnssMetrics(const Scenario& s, const std::vector<Event>& events, 
   nlohmann::json out = lowSpeedGatingMetrics(events, truth, c.lowspeed_mps);
   out.update(nlosRejectionMetrics(events, s.sim.gnss.truth_log.get()));
   out["outage"] = outageEventMetrics(events, s.sim.gnss.truth_log.get(),
-                                     {c.outage_max_sats, c.outage_min_elevation_deg, c.outage_min_s});
+                                     {c.outage_max_sats, c.outage_min_elevation_deg, c.outage_min_s,
+                                      1.0 / s.sim.camera.rate_hz});  // events come with camera frames
   std::vector<std::string> names = c.drift_must_beat;
   if (std::find(names.begin(), names.end(), "no_gnss") == names.end()) names.push_back("no_gnss");
   const auto named = [&](const std::vector<std::string>& keep) {  // the baselines listed in keep

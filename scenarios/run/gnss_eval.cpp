@@ -24,6 +24,7 @@ struct LowSpeedCounts {
   int before_init_slow = 0;    // slow epochs before the fusion ran (reported, not graded)
   int slow = 0, slow_gated = 0, slow_used = 0;  // fusion running, truth speed below the bound
   int fast = 0, fast_gated = 0;
+  int no_pr_used = 0;          // graded epochs whose event does not say how many were used
 };
 
 }  // namespace
@@ -69,7 +70,12 @@ nlohmann::json lowSpeedGatingMetrics(const std::vector<Event>& events, const std
       continue;
     }
     const bool speed_gated = gated == "lowspeed";
-    const bool none_used = e.data.value("pr_used", 0) == 0;
+    const auto pr = e.data.find("pr_used");
+    if (pr == e.data.end() || !pr->is_number()) {
+      ++c.no_pr_used;  // "gated" would rest on the estimator's label alone: not graded
+      continue;
+    }
+    const bool none_used = pr->get<int>() == 0;
     if (slow) {
       ++c.slow;
       c.slow_gated += speed_gated && none_used;
@@ -79,13 +85,16 @@ nlohmann::json lowSpeedGatingMetrics(const std::vector<Event>& events, const std
       c.fast_gated += speed_gated;
     }
   }
-  return {{"lowspeed_gated_share", share(c.slow_gated, c.slow)},
-          {"fast_gated_share", share(c.fast_gated, c.fast)},
+  // An epoch without pr_used makes both shares unmeasurable rather than graded on the label.
+  const bool measurable = c.no_pr_used == 0;
+  return {{"lowspeed_gated_share", measurable ? share(c.slow_gated, c.slow) : nlohmann::json()},
+          {"fast_gated_share", measurable ? share(c.fast_gated, c.fast) : nlohmann::json()},
           {"lowspeed", {{"truth_speed_max_mps", lowspeed_mps}, {"epochs_total", c.epochs_total},
                         {"epochs_without_truth", c.no_truth}, {"slow_epochs_before_init", c.before_init_slow},
                         {"slow_epochs", c.slow}, {"slow_gated", c.slow_gated},
                         {"slow_with_pseudoranges_used", c.slow_used},
-                        {"fast_epochs", c.fast}, {"fast_gated", c.fast_gated}}}};
+                        {"fast_epochs", c.fast}, {"fast_gated", c.fast_gated},
+                        {"epochs_without_pr_used", c.no_pr_used}}}};
 }
 
 nlohmann::json nlosRejectionMetrics(const std::vector<Event>& events, const sim::GnssTruthLog* log) {

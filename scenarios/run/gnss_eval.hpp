@@ -58,10 +58,11 @@ nlohmann::json enuDriftMetrics(const std::vector<StampedPose>& truth, const std:
 /// metrics.gnss of a GNSS scenario: the three above, for the baselines named by
 /// checks.gnss.drift_must_beat plus "no_gnss" when it ran.
 /// Horizontal ENU error growth over [t0, t1] (s): the error at the last pose at or before t1 minus
-/// the one at the first pose at or after t0; the estimator's ENU trajectory as it is, each local
-/// trajectory placed by the truth position and yaw at its first pose in the window (its error
-/// there is 0, a perfect start). metrics.gnss.growth: window_s, estimator / baselines.<name>:
-/// h_error_start_m, h_error_end_m, growth_m (null with an error when no poses span the window).
+/// the one at the first pose at or after t0; every trajectory, the estimator's ENU one too, placed
+/// by the truth position and yaw at its first pose in the window (its error there is 0, a perfect
+/// start for all). metrics.gnss.growth: window_s, estimator / baselines.<name>: h_error_start_m,
+/// h_error_end_m, growth_m (null with an error when no poses span the window); estimator.as_is:
+/// the same for the ENU trajectory without placement.
 nlohmann::json errorGrowthMetrics(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& est_enu,
                                   const NamedTrajectories& locals, double t0, double t1);
 
@@ -70,6 +71,7 @@ struct OutageTruth {
   int max_sats = 3;                // at most this many signals reach the antenna
   double min_elevation_deg = 0;    // satellites below this elevation are not counted
   double min_outage_s = 3.0;       // shorter outages are counted, not graded
+  double early_tolerance_s = 0;    // an event may precede its truth epoch by this much (a frame), s
 };
 
 /// Outage events vs the sim's truth: an outage is a run of epochs at which at most max_sats
@@ -77,9 +79,10 @@ struct OutageTruth {
 /// shorter than min_outage_s are counted but not graded. For each graded outage, entry delay =
 /// its gnss_degraded event (the first after the previous outage, up to this one's end) - its
 /// first epoch, exit delay = the next gnss_recovered - the first epoch with enough satellites
-/// again. {"entry_delay_max_s",
-/// "exit_delay_max_s" (null when nothing to grade or an event is missing), "outages",
-/// "counts"}; log null or empty: null values with "error".
+/// again. {"entry_delay_max_s", "exit_delay_max_s" (null when nothing to grade or an event is
+/// missing), "entry_delay_min_s", "exit_delay_min_s" (an event before its truth epoch gives a
+/// negative delay), "early_tolerance_s", "outages", "counts"}; log null or empty: null values
+/// with "error".
 nlohmann::json outageEventMetrics(const std::vector<Event>& events, const sim::GnssTruthLog* log,
                                   const OutageTruth& truth);
 

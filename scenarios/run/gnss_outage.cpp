@@ -43,8 +43,9 @@ nlohmann::json outageEventMetrics(const std::vector<Event>& events, const sim::G
                                   const OutageTruth& truth) {
   const double min_outage_s = truth.min_outage_s;
   nlohmann::json out = {{"truth_max_sats", truth.max_sats}, {"truth_min_elevation_deg", truth.min_elevation_deg},
-                        {"min_outage_s", min_outage_s},
-                        {"entry_delay_max_s", nullptr}, {"exit_delay_max_s", nullptr}};
+                        {"min_outage_s", min_outage_s}, {"early_tolerance_s", truth.early_tolerance_s},
+                        {"entry_delay_max_s", nullptr}, {"exit_delay_max_s", nullptr},
+                        {"entry_delay_min_s", nullptr}, {"exit_delay_min_s", nullptr}};
   if (!log || log->epochs.empty()) {
     out["error"] = "no GNSS truth log (only a live simulator run has one)";
     return out;
@@ -56,7 +57,7 @@ nlohmann::json outageEventMetrics(const std::vector<Event>& events, const sim::G
   }
   const TimeNs min_ns = static_cast<TimeNs>(min_outage_s * 1e9);
   nlohmann::json list = nlohmann::json::array();
-  std::optional<double> entry_max, exit_max;
+  std::optional<double> entry_max, exit_max, entry_min, exit_min;
   int graded = 0, short_ones = 0, missed = 0, unrecovered = 0, open_at_end = 0;
   std::vector<bool> degraded_matched(degraded.size(), false);
   TimeNs prev_end = std::numeric_limits<TimeNs>::min();
@@ -87,6 +88,7 @@ nlohmann::json outageEventMetrics(const std::vector<Event>& events, const sim::G
     j["degraded_s"] = sec(*d);
     j["entry_delay_s"] = entry;
     entry_max = std::max(entry_max.value_or(entry), entry);
+    entry_min = std::min(entry_min.value_or(entry), entry);
     if (!o.end) {
       ++open_at_end;
       list.push_back(j);
@@ -101,6 +103,7 @@ nlohmann::json outageEventMetrics(const std::vector<Event>& events, const sim::G
       j["recovered_s"] = sec(*r);
       j["exit_delay_s"] = exit;
       exit_max = std::max(exit_max.value_or(exit), exit);
+      exit_min = std::min(exit_min.value_or(exit), exit);
     }
     list.push_back(j);
   }
@@ -108,6 +111,8 @@ nlohmann::json outageEventMetrics(const std::vector<Event>& events, const sim::G
   for (bool m : degraded_matched) false_degraded += !m;
   if (entry_max && missed == 0) out["entry_delay_max_s"] = *entry_max;  // a miss: not measured
   if (exit_max && unrecovered == 0) out["exit_delay_max_s"] = *exit_max;
+  if (entry_min) out["entry_delay_min_s"] = *entry_min;
+  if (exit_min) out["exit_delay_min_s"] = *exit_min;
   out["outages"] = list;
   out["counts"] = {{"graded", graded}, {"shorter_than_min", short_ones}, {"missed", missed},
                    {"not_recovered", unrecovered}, {"open_at_run_end", open_at_end},

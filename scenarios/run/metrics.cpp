@@ -17,7 +17,11 @@ nlohmann::json accuracyMetrics(const std::vector<StampedPose>& gt, const std::ve
   try {
     const eval::EvalResult r = eval::evaluate(gt, est, opts);
     m["ate_rmse_m"] = r.ate_trans_m.rmse;
-    m["ate_rot_rmse_deg"] = r.ate_rot_deg.rmse;
+    // An ill-posed fit's rotation is arbitrary within its leverage: no rotation ATE from it.
+    m["ate_rot_rmse_deg"] = r.alignment_ill_posed ? nlohmann::json() : nlohmann::json(r.ate_rot_deg.rmse);
+    m["align"] = eval::toString(align);
+    m["alignment_rotation_leverage_deg"] = r.rotation_leverage_deg;
+    m["alignment_ill_posed"] = r.alignment_ill_posed;
     m["ate_max_m"] = r.ate_trans_m.max;
     m["matched_poses"] = r.matched;
     m["distance_m"] = r.matched_length_m;
@@ -37,6 +41,18 @@ nlohmann::json accuracyMetrics(const std::vector<StampedPose>& gt, const std::ve
     m["eval_error"] = e.what();
   }
   return m;
+}
+
+nlohmann::json alignmentComparison(const std::vector<StampedPose>& gt, const std::vector<StampedPose>& est) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const eval::AlignMode mode : {eval::AlignMode::POSYAW, eval::AlignMode::SE3}) {
+    const nlohmann::json m = accuracyMetrics(gt, est, mode);
+    nlohmann::json& o = out[eval::toString(mode)];
+    for (const char* k : {"ate_rmse_m", "ate_rot_rmse_deg", "drift_pct", "alignment_rotation_leverage_deg",
+                          "alignment_ill_posed"})
+      o[k] = m.contains(k) ? m[k] : nlohmann::json();
+  }
+  return out;
 }
 
 nlohmann::json initMetrics(const std::vector<Event>& events) {

@@ -14,11 +14,18 @@
 
 namespace gf {
 
-/// ate_rmse_m, ate_rot_rmse_deg, rpe_<d>m_m, drift_pct, distance_m, matched_poses; values are
-/// null with "eval_error" set when the trajectory cannot be evaluated (e.g. never initialized).
+/// ate_rmse_m, ate_rot_rmse_deg (null from an ill-posed alignment), rpe_<d>m_m, drift_pct,
+/// distance_m, matched_poses, align, alignment_rotation_leverage_deg, alignment_ill_posed;
+/// values are null with "eval_error" set when the trajectory cannot be evaluated (e.g. never
+/// initialized).
 /// When `result` is given it receives the full evaluation.
 nlohmann::json accuracyMetrics(const std::vector<StampedPose>& gt, const std::vector<StampedPose>& est,
                                eval::AlignMode align, eval::EvalResult* result = nullptr);
+
+/// The same trajectory under the 4-DoF (posyaw) and 6-DoF (se3) gauges side by side:
+/// {"posyaw": {ate_rmse_m, ate_rot_rmse_deg, drift_pct, alignment_rotation_leverage_deg,
+/// alignment_ill_posed}, "se3": {...}}.
+nlohmann::json alignmentComparison(const std::vector<StampedPose>& gt, const std::vector<StampedPose>& est);
 
 /// init_mode and init_time_s (first "initialized" event), null when none.
 nlohmann::json initMetrics(const std::vector<Event>& events);

@@ -1,10 +1,12 @@
 #include "scenarios/run/run_outputs.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include "estimator/io/atomic_file.hpp"
 #include "estimator/io/strict_yaml.hpp"
+#include "sim/faults/fault_params.hpp"
 #include "scenarios/report/report.hpp"
 #include "scenarios/report/timeline_plot.hpp"
 #include "scenarios/run/checks.hpp"
@@ -37,13 +39,46 @@ nlohmann::json timingJson(const RunRecord& rec) {
           {"frontend_ms_p50", percentile(front, 50)}, {"solve_ms_p50", percentile(solve, 50)}};
 }
 
+using Windows = std::vector<std::pair<double, double>>;
+
+/// The parts of a's windows that lie inside b's (both sorted, disjoint).
+Windows intersect(const Windows& a, const Windows& b) {
+  Windows out;
+  for (const auto& [s0, e0] : a)
+    for (const auto& [s1, e1] : b)
+      if (std::max(s0, s1) < std::min(e0, e1)) out.emplace_back(std::max(s0, s1), std::min(e0, e1));
+  return out;
+}
+
 /// Truth windows of a detection check: labels.csv for label truths, else the fault timeline or
-/// ground-truth stillness. A label truth without labels is an input error.
-std::vector<std::pair<double, double>> detectionTruth(const std::string& truth, const RunRecord& rec) {
-  if (!isLabelTruth(truth)) return truthWindows(truth, rec.faults, rec.still_windows);
+/// ground-truth stillness. A physical fault (carpet_pull, suspension, wheel_slip, push) is
+/// graded where the physics shows it inside its windows (labels.csv wheel_invalid), when the
+/// labels are there. A label truth without labels is an input error.
+Windows detectionTruth(const std::string& truth, const RunRecord& rec) {
+  if (!isLabelTruth(truth)) {
+    const Windows declared = truthWindows(truth, rec.faults, rec.still_windows);
+    if (!sim::isPhysicalFault(truth) || rec.labels.empty()) return declared;
+    return intersect(declared, labelWindows(rec.labels, "wheel_invalid"));
+  }
   if (rec.labels.empty())
     throw InputError("detection truth '" + truth + "' needs labels.csv (a live sim run or a dataset with labels)");
   return labelWindows(rec.labels, truth);
+}
+
+/// Share of the camera frames from `from_s` on with an estimated pose within max_dt (the
+/// evaluation's association tolerance).
+nlohmann::json coverageMetrics(const std::vector<double>& frames, const std::vector<StampedPose>& est, double from_s) {
+  const double max_dt = eval::EvalOptions{}.max_dt;
+  int n = 0, with = 0;
+  std::size_t k = 0;
+  for (const double t : frames) {
+    if (t < from_s) continue;
+    ++n;
+    while (k < est.size() && est[k].t < t - max_dt) ++k;
+    with += k < est.size() && std::abs(est[k].t - t) <= max_dt;
+  }
+  return {{"from_s", from_s}, {"frames", n}, {"frames_with_pose", with},
+          {"share", n > 0 ? nlohmann::json(double(with) / n) : nlohmann::json()}};
 }
 
 }  // namespace
@@ -64,6 +99,7 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
   const eval::AlignMode align = eval::parseAlignMode(s.checks.accuracy.align);
   eval::EvalResult est_eval;
   nlohmann::json metrics = accuracyMetrics(rec.truth, rec.estimate, align, &est_eval);
+  metrics["ate_by_alignment"] = alignmentComparison(rec.truth, rec.estimate);
   metrics.update(initMetrics(rec.events));
   if (s.checks.visual_rejoin.enabled())
     metrics["visual_rejoin"] =
@@ -74,13 +110,15 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
     metrics["gnss"] = gnssMetrics(s, rec.events, rec.truth, rec.estimate_enu, rec.baselines);  // gnss_eval.hpp
   }
   metrics["events"] = rec.event_count;
+  const double grade_from = s.checks.gradeFrom();
+  metrics["coverage"] = coverageMetrics(rec.camera_frames, rec.estimate, grade_from);
   if (!rec.map_metrics.is_null()) metrics.update(rec.map_metrics);
   if (!s.checks.detections.empty()) {
-    std::vector<double> frames;
-    for (const auto& t : rec.timings) frames.push_back(toSec(t.t_ns));
+    const nlohmann::json init = metrics["init_time_s"];
+    const GradingSpan span{grade_from, init.is_number() ? init.get<double>() : -1.0};
     for (const auto& d : s.checks.detections)
       metrics["detections"][d.key()] =
-          gradeDetection(d, frames, rec.events, detectionTruth(d.truth, rec)).toJson();
+          gradeDetection(d, rec.camera_frames, rec.events, detectionTruth(d.truth, rec), span).toJson();
   }
   nlohmann::json baselines = nlohmann::json::object();
   std::vector<std::pair<std::string, eval::EvalResult>> baseline_evals;
@@ -88,12 +126,14 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
     writeTum((dir / ("baseline_" + name + ".tum")).string(), traj);
     eval::EvalResult r;
     baselines[name] = accuracyMetrics(rec.truth, traj, align, &r);
+    baselines[name]["ate_by_alignment"] = alignmentComparison(rec.truth, traj);
     if (gnss) baselines[name]["enu"] = accuracyMetrics(rec.truth, traj, eval::AlignMode::NONE);
     baseline_evals.emplace_back(name, r);
   }
   const auto checks = evaluateChecks(s.checks, metrics, baselines);
   RunOutput out;
-  out.passed = true;  // the loader guarantees at least one check
+  out.invalid = rec.validity.measured && !rec.validity.valid();
+  out.passed = !out.invalid;  // the loader guarantees at least one check
   nlohmann::json jchecks = nlohmann::json::array();
   for (const auto& c : checks) {
     out.passed = out.passed && c.passed;
@@ -101,7 +141,7 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
   }
   out.results = {{"scenario", s.name}, {"seed", s.sim.seed}, {"quick", s.quick},
                  {"gating", s.gating}, {"gating_reason", s.gating_reason},
-                 {"passed", out.passed}, {"checks", jchecks}, {"metrics", metrics},
+                 {"passed", out.passed}, {"validity", toJson(rec.validity)}, {"checks", jchecks}, {"metrics", metrics},
                  {"baselines", baselines}, {"timing", timingJson(rec)}};
   if (opts.plots) {
     writePlots(dir.string(), rec, est_eval, baseline_evals);

@@ -13,6 +13,7 @@
 #include "estimator/types/event.hpp"
 #include "scenarios/run/runner.hpp"
 #include "scenarios/run/sim_truth.hpp"
+#include "scenarios/run/validity.hpp"
 
 namespace gf {
 
@@ -22,6 +23,7 @@ struct RunRecord {
   std::vector<StampedPose> truth;      // body ground truth, compact (TruthStream::compact)
   std::vector<std::pair<double, double>> still_windows;  // ground-truth stillness, s (full rate)
   std::vector<StampedPose> estimate;   // estimator body trajectory
+  std::vector<double> camera_frames;   // every camera frame of the run, s (coverage, detections)
   std::vector<StampedPose> estimate_enu;  // GNSS: body in ENU about the world origin (empty without)
   std::vector<std::pair<std::string, std::vector<StampedPose>>> baselines;
   std::vector<sim::FaultEvent> faults;
@@ -31,6 +33,7 @@ struct RunRecord {
   nlohmann::json estimator_config;
   nlohmann::json map_metrics;          // dense map metrics (scenarios/run/map_eval.hpp), null when off
   std::vector<FrameLabel> labels;      // per camera frame truth labels (labels.csv), empty without
+  RunValidity validity;                // what the physics did vs the scenario (not measured on replay without validity.json)
   double sim_time_s = 0;      // scenario time covered, s
   double source_ms = 0;       // wall time spent producing measurements (sim or disk), ms
   double estimator_ms = 0;    // wall time spent in the estimator, ms

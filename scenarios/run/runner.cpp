@@ -8,6 +8,7 @@
 #include "estimator/baselines/gnss_baselines.hpp"
 #include "estimator/gnss/geodesy.hpp"
 #include "estimator/gnss/rinex_nav.hpp"
+#include "estimator/io/atomic_file.hpp"
 #include "estimator/io/strict_yaml.hpp"
 #include "scenarios/core/data_paths.hpp"
 #include "scenarios/run/dynamic_eval.hpp"
@@ -114,6 +115,17 @@ void noteTruthStamp(const Measurement& m, TruthStream& truth) {
   else if (const auto* w = std::get_if<WheelSample>(&m)) truth.noteTime(toSec(w->t_ns));
 }
 
+/// The live simulator's audit, or what a recorded dataset says of it (validity.json).
+RunValidity runValidity(const Scenario& s, MeasurementSource& source) {
+  if (source.simulator()) return judgeRun(source.simulator()->physicsAudit(), s.sim);
+  return source.validityPath().empty() ? RunValidity{} : readValidity(source.validityPath());
+}
+
+void writeValidity(const std::string& dir, const RunValidity& v) {
+  writeFileAtomically((fs::path(dir) / "validity.json").string(),
+                      [&](std::ostream& o) { o << toJson(v).dump(2) << "\n"; });
+}
+
 /// The dataset's truth files (full rate) after a run with --record.
 void finishRecording(const Scenario& scenario, MeasurementSource& source, sim::DatasetWriter& writer,
                      const std::string& dir, const sim::LabelTimes& label_times,
@@ -122,6 +134,7 @@ void finishRecording(const Scenario& scenario, MeasurementSource& source, sim::D
   else writer.writeTruth(toTruthSamples(source.truth()));
   writer.writeFaults(faults);
   if (source.simulator()) writeSimTruth(dir, *source.simulator(), label_times, true);
+  if (source.simulator()) writeValidity(dir, runValidity(scenario, source));
   if (scenario.sim.gnss.truth_log) writer.writeGnssTruth(*scenario.sim.gnss.truth_log);
   writer.finish();
 }
@@ -173,6 +186,7 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
     if (sink) sink->note(m);
     else if (source.simulator()) noteLabelTime(m, label_times);
     noteTruthStamp(m, truth);
+    if (const auto* f = std::get_if<RgbdFrame>(&m)) rec.camera_frames.push_back(toSec(f->t_ns));
     const auto t0 = Clock::now();
     estimator.feed(m);
     rec.estimator_ms += msSince(t0);
@@ -202,6 +216,7 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
   rec.truth = truth.takeCompact();
   rec.still_windows = truth.stillWindows();
   rec.faults = source.faults();
+  rec.validity = runValidity(scenario, source);
   rec.event_count = events.count();
   rec.events = events.takeKept();
   for (const auto& [t, T] : estimator.trajectory()) rec.estimate.push_back({toSec(t), T});
@@ -253,6 +268,7 @@ void recordDataset(const Scenario& scenario, MeasurementSource& source, const st
   writer.writeTruth(toTruthSamples(source.truth()));
   writer.writeFaults(source.faults());
   if (sim) writeSimTruth(dir, *sim, times, true);  // faults.jsonl again, with params and truth
+  if (sim) writeValidity(dir, runValidity(scenario, source));
   if (scenario.sim.gnss.truth_log) writer.writeGnssTruth(*scenario.sim.gnss.truth_log);
   writer.finish();
 }

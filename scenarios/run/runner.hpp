@@ -23,6 +23,7 @@ struct RunOptions {
 struct RunOutput {
   nlohmann::json results;       // the results.json object
   bool passed = false;
+  bool invalid = false;         // the world did not do what the scenario declares (validity.hpp)
 };
 
 /// Runs `scenario` on `source`, writes trajectory.tum, groundtruth.tum, events.jsonl,

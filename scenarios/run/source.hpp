@@ -41,6 +41,8 @@ class MeasurementSource {
   virtual sim::Simulator* simulator() { return nullptr; }
   /// labels.csv of a recorded dataset (docs/dataset-format.md); empty when there is none.
   virtual std::string labelsPath() const { return {}; }
+  /// validity.json of a recorded dataset (scenarios/run/validity.hpp); empty when there is none.
+  virtual std::string validityPath() const { return {}; }
 
  private:
   bool truth_taken_ = false;

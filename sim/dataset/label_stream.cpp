@@ -26,6 +26,7 @@ void LabelStream::addTruth(const std::vector<TruthSample>& samples) {
 
 void LabelStream::addWheelTruth(const std::vector<WheelTruthSample>& samples) {
   wheels_.insert(wheels_.end(), samples.begin(), samples.end());
+  saw_wheels_ = saw_wheels_ || !samples.empty();
   resolvePending(false);
   trim();
 }
@@ -88,7 +89,7 @@ void LabelStream::write(const std::string& path, const std::vector<FaultEvent>& 
     for (std::size_t i : order) {
       const Row& r = rows_[i];
       const double t_s = toSec(r.t);
-      writeLabelRow(o, r.t, r.stream, r.stationary == 1, r.slipped == 1 || wheelFaultAt(t_s, faults),
+      writeLabelRow(o, r.t, r.stream, r.stationary == 1, r.slipped == 1 || wheelFaultAt(t_s, faults, saw_wheels_),
                     cameraDegradedAt(t_s, faults));
     }
   });

@@ -50,6 +50,7 @@ class LabelStream {
   std::deque<WheelTruthSample> wheels_;
   bool dropped_truth_ = false;              // samples before truth_.front() were dropped
   std::optional<TimeNs> dropped_wheel_ns_;  // stamp of the last wheel sample dropped
+  bool saw_wheels_ = false;  // wheel truth arrived: physical faults are labelled by it alone
 };
 
 }  // namespace gf::sim

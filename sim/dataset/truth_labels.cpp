@@ -34,14 +34,17 @@ bool cameraDegradedAt(double t_s, const std::vector<FaultEvent>& faults) {
 bool wheelSlipped(const WheelTruthSample& w, double slip) {
   for (int k = 0; k < 2; ++k) {
     if (w.contact[k] && std::abs(w.rim_mps[k] - w.ground_mps[k]) > slip) return true;
+    if (w.contact[k] && std::abs(w.lateral_mps[k]) > slip) return true;
     if (!w.contact[k] && std::abs(w.rim_mps[k]) > slip) return true;
   }
   return false;
 }
 
-bool wheelFaultAt(double t_s, const std::vector<FaultEvent>& faults) {
+bool wheelFaultAt(double t_s, const std::vector<FaultEvent>& faults, bool physical_truth) {
   for (const FaultEvent& f : faults)
-    if (invalidatesWheelOdometry(f.type) && activeAt(f, t_s)) return true;
+    if (invalidatesWheelOdometry(f.type) && !(physical_truth && isPhysicalFault(f.type)) &&
+        activeAt(f, t_s))
+      return true;
   return false;
 }
 
@@ -81,12 +84,13 @@ void writeFrameTruth(const std::string& dir, const std::vector<TruthSample>& tru
 void writeWheelTruth(const std::string& path, const std::vector<WheelTruthSample>& wheels) {
   writeFileAtomically(path, [&](std::ostream& o) {
     o << "t_ns,rim_left_mps,ground_left_mps,contact_left,rim_right_mps,ground_right_mps,"
-         "contact_right\n";
+         "contact_right,lateral_left_mps,lateral_right_mps\n";
     for (const WheelTruthSample& w : wheels) {
       o << w.t_ns;
       for (int k = 0; k < 2; ++k)
         o << ',' << formatDouble(w.rim_mps[k]) << ',' << formatDouble(w.ground_mps[k]) << ','
           << (w.contact[k] ? 1 : 0);
+      for (int k = 0; k < 2; ++k) o << ',' << formatDouble(w.lateral_mps[k]);
       o << '\n';
     }
   });
@@ -101,7 +105,7 @@ bool stationaryAt(const std::vector<TruthSample>& truth, TimeNs t, const LabelOp
 
 bool wheelInvalidAt(TimeNs t, const std::vector<FaultEvent>& faults,
                     const std::vector<WheelTruthSample>& wheels, const LabelOptions& opt) {
-  if (wheelFaultAt(toSec(t), faults)) return true;
+  if (wheelFaultAt(toSec(t), faults, !wheels.empty())) return true;
   const TimeNs t0 = t - toNs(opt.wheel_period_s);
   auto it = std::upper_bound(wheels.begin(), wheels.end(), t0,
                              [](TimeNs x, const WheelTruthSample& w) { return x < w.t_ns; });

@@ -57,10 +57,12 @@ void writeWheelTruth(const std::string& path, const std::vector<WheelTruthSample
 /// sample ("wheel") and camera frame ("rgbd"), in time order (wheel first on ties).
 ///   stationary       the body truth at (or just before) t: speed < still_speed_mps and
 ///                    angular rate < still_rate_dps
-///   wheel_invalid    a fault invalidating wheel odometry is active at t
-///                    (invalidatesWheelOdometry), or, when wheel truth is given, a wheel in
-///                    contact slipped by more than slip_mps, or a wheel turned (rim speed
-///                    > slip_mps) out of contact, in (t - wheel_period_s, t]
+///   wheel_invalid    a wheel in contact slipped along or skidded across its heading by more
+///                    than slip_mps, or a wheel turned (rim speed > slip_mps) out of contact,
+///                    in (t - wheel_period_s, t]; or a sensor fault invalidating wheel
+///                    odometry (wheel_dropout, wheel_noise_burst) is active at t. Physical
+///                    faults (isPhysicalFault) count only through what the wheels did; without
+///                    wheel truth their declared windows stand in.
 ///   camera_degraded  occlusion, darkness, motion_blur, light_change or camera_dropout active
 void writeLabels(const std::string& path, const LabelTimes& times,
                  const std::vector<TruthSample>& truth, const std::vector<FaultEvent>& faults,
@@ -72,7 +74,9 @@ void writeFaultTimeline(const std::string& path, const std::vector<FaultEvent>& 
 /// Label functions (exposed for tests and for LabelStream, label_stream.hpp).
 bool stillSample(const TruthSample& s, const LabelOptions& opt = {});  // the stationary rule
 bool wheelSlipped(const WheelTruthSample& w, double slip_mps);           // one wheel-truth sample
-bool wheelFaultAt(double t_s, const std::vector<FaultEvent>& faults);    // invalidating fault on
+/// An invalidating fault is active at t_s; physical_truth: physical faults do not count (the
+/// wheel truth says what they did).
+bool wheelFaultAt(double t_s, const std::vector<FaultEvent>& faults, bool physical_truth);
 bool cameraDegradedAt(double t_s, const std::vector<FaultEvent>& faults);
 /// One labels.csv row (stream 0 = wheel, 1 = rgbd).
 void writeLabelRow(std::ostream& o, TimeNs t, int stream, bool stationary, bool wheel_invalid,

@@ -119,4 +119,9 @@ bool invalidatesWheelOdometry(const std::string& type) {
          type == "wheel_noise_burst";
 }
 
+bool isPhysicalFault(const std::string& type) {
+  return type == "wheel_slip" || type == "suspension" || type == "carpet_pull" ||
+         type == "push" || type == "collision";
+}
+
 }  // namespace gf::sim

@@ -48,4 +48,8 @@ const std::string& faultTruth(const std::string& type);
 /// Whether wheel odometry is wrong or missing while a fault of this type is active.
 bool invalidatesWheelOdometry(const std::string& type);
 
+/// Whether the fault acts through the physics on the robot (wheel_slip, suspension,
+/// carpet_pull, push/collision): what it did is read off the physics, not off its window.
+bool isPhysicalFault(const std::string& type);
+
 }  // namespace gf::sim

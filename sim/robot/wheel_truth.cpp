@@ -38,6 +38,7 @@ WheelTruthSample WheelContactProbe::sample(const mjModel* m, const mjData* d, Ti
     mjtNum vel[6];
     mj_objectVelocity(m, d, mjOBJ_BODY, body_[k], vel, 0);  // [angular; linear], world
     s.ground_mps[k] = vel[3] * hx + vel[4] * hy;
+    s.lateral_mps[k] = -vel[3] * hy + vel[4] * hx;
   }
   for (int c = 0; c < d->ncon; ++c) {
     const mjContact& con = d->contact[c];

@@ -6,6 +6,8 @@
 #include <iostream>
 
 #include "estimator/io/strict_yaml.hpp"
+#include "scenarios/core/scenario.hpp"
+#include "scenarios/report/montecarlo_summary.hpp"
 #include "scenarios/report/suite_summary.hpp"
 #include "tools/cli/child_runs.hpp"
 #include "tools/cli/commands.hpp"
@@ -20,6 +22,7 @@ struct SuiteArgs {
   int jobs = 1;
   bool quick = false;
   std::vector<std::string> sets;
+  int seeds = 0;  // > 0: Monte-Carlo, each scenario on its own seed and the next seeds-1
 };
 
 std::vector<std::string> scenarioFiles(const std::vector<std::string>& inputs) {
@@ -41,9 +44,57 @@ std::vector<std::string> scenarioFiles(const std::vector<std::string>& inputs) {
   return files;
 }
 
+/// `suite --seeds N`: every scenario on N seeds (its own, then the next N-1), one run folder per
+/// seed, and the Monte-Carlo summary beside the usual one (which lists every run).
+int runMonteCarlo(const SuiteArgs& a, const std::vector<std::string>& files) {
+  std::vector<ChildRun> runs;
+  std::vector<SeededEntry> entries;
+  for (const auto& file : files) {
+    const Scenario s = loadScenario(file, a.quick, a.sets);
+    for (int k = 0; k < a.seeds; ++k) {
+      const int seed = static_cast<int>(s.sim.seed) + k;
+      const std::string dir = a.out + "/" + fs::path(file).stem().string() + "/seed" + std::to_string(seed);
+      ChildRun r{{"run", file, "--quiet", "--out", dir, "--seed", std::to_string(seed)}, dir + ".log"};
+      if (a.quick) r.args.push_back("--quick");
+      for (const auto& x : a.sets) { r.args.push_back("--set"); r.args.push_back(x); }
+      fs::create_directories(fs::path(dir).parent_path());
+      runs.push_back(r);
+      entries.push_back({{file, dir, 0, true, nullptr}, seed});
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  runChildren(runs, a.jobs, [&](std::size_t i, int code) {
+    entries[i].run = loadSuiteEntry(entries[i].run.file, entries[i].run.run_dir, code);
+    std::cout << "  " << (code == 0 ? "pass" : code == 2 ? "INVALID/ERROR" : "FAIL") << "  " << entries[i].run.file
+              << " seed " << entries[i].seed << " (exit " << code << ")\n";
+  });
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::vector<SuiteEntry> flat;
+  for (const auto& e : entries) flat.push_back(e.run);
+  writeSuiteSummary(a.out, flat, wall_s, a.jobs);
+  std::string cmd = "groundfusion suite";
+  for (const auto& f : a.inputs) cmd += " " + f;
+  cmd += " --seeds " + std::to_string(a.seeds) + (a.quick ? " --quick" : "") + " --jobs " + std::to_string(a.jobs);
+  for (const auto& x : a.sets) cmd += " --set " + x;
+  writeMonteCarloSummary(a.out, entries, a.quick, cmd);
+  std::cout << "suite: " << entries.size() << " runs in " << wall_s << " s with " << a.jobs << " jobs; "
+            << a.out << "/montecarlo.md\n";
+  // Gating: each gating scenario must pass on >= 90 % of its seeds (9 of 10).
+  const nlohmann::json mc = monteCarloJson(entries, a.quick);
+  int rc = 0;
+  for (const auto& s : mc["scenarios"])
+    if (s.value("gating", true) && s["passed"].get<int>() * 10 < 9 * s["runs"].get<int>()) {
+      std::cout << "  below 90 %: " << s["file"].get<std::string>() << " passed " << s["passed"] << " of "
+                << s["runs"] << "\n";
+      rc = 1;
+    }
+  return rc;
+}
+
 int runSuite(const SuiteArgs& a) {
   const auto files = scenarioFiles(a.inputs);
   fs::create_directories(a.out);
+  if (a.seeds > 0) return runMonteCarlo(a, files);
   std::vector<ChildRun> runs;
   for (const auto& file : files) {
     const std::string dir = a.out + "/" + fs::path(file).stem().string();
@@ -75,6 +126,10 @@ void setupSuite(CLI::App& app, int& rc) {
   cmd->add_option("--jobs,-j", a->jobs, "Parallel processes")->check(CLI::Range(1, 64));
   cmd->add_flag("--quick", a->quick, "Quick variants");
   cmd->add_option("--set", a->sets, "Override for every scenario: key.path=value");
+  cmd->add_option("--seeds", a->seeds,
+                  "Monte-Carlo: run each scenario on N seeds (its own and the next N-1); montecarlo.md, "
+                  ".json; exit 1 when a gating scenario passes on fewer than 90 % of them")
+      ->check(CLI::Range(1, 1000));
   cmd->callback([a, &rc] { rc = runSuite(*a); });
 }
 

@@ -28,12 +28,17 @@ std::string outDir(const ScenarioArgs& a, const Scenario& s) {
 int printOutcome(const RunOutput& out, const std::string& dir) {
   const auto& r = out.results;
   std::cout << fmt::format("scenario {}  seed {}  -> {}\n", r.value("scenario", ""), r.value("seed", 0),
-                           out.passed ? "PASSED" : "FAILED");
+                           out.invalid ? "INVALID" : out.passed ? "PASSED" : "FAILED");
+  if (out.invalid) {
+    std::cerr << "error: the run is invalid: the world did not do what the scenario declares "
+                 "(`groundfusion check` finds this without the estimator):\n";
+    for (const auto& p : r["validity"]["problems"]) std::cerr << "  " << p.get<std::string>() << "\n";
+  }
   for (const auto& c : r["checks"])
     std::cout << fmt::format("  [{}] {:<28} {}\n", c["passed"].get<bool>() ? "pass" : "FAIL",
                              c["name"].get<std::string>(), c["detail"].get<std::string>());
   std::cout << "results: " << dir << "/results.json, report: " << dir << "/report.md\n";
-  return out.passed ? 0 : 1;
+  return out.invalid ? 2 : out.passed ? 0 : 1;
 }
 
 }  // namespace gf::cli

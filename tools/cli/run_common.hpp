@@ -27,7 +27,8 @@ void addScenarioOptions(CLI::App* cmd, ScenarioArgs& a);
 Scenario loadFromArgs(const ScenarioArgs& a);
 /// Default run folder: runs/<name>[-quick].
 std::string outDir(const ScenarioArgs& a, const Scenario& s);
-/// Prints the check table; returns the exit code (0 all passed, 1 otherwise).
+/// Prints the check table; returns the exit code (0 all passed, 1 a check failed, 2 the run
+/// is invalid: its problems go to stderr).
 int printOutcome(const RunOutput& out, const std::string& dir);
 
 }  // namespace gf::cli

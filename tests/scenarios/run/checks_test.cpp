@@ -1,4 +1,5 @@
 #include "scenarios/run/checks.hpp"
+#include "tests/scenarios/run/own_checks.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +12,7 @@ TEST(Checks, UpperBoundsPassAndFail) {
   Checks c;
   c.accuracy.ate_rmse_max = 0.1;
   c.accuracy.drift_pct_max = 0.5;
-  const auto r = evaluateChecks(c, {{"ate_rmse_m", 0.05}, {"drift_pct", 0.7}}, nlohmann::json::object());
+  const auto r = test::ownChecks(c, {{"ate_rmse_m", 0.05}, {"drift_pct", 0.7}}, nlohmann::json::object());
   ASSERT_EQ(r.size(), 2u);
   EXPECT_TRUE(r[0].passed);
   EXPECT_EQ(r[0].name, "accuracy.ate_rmse_m");
@@ -21,19 +22,19 @@ TEST(Checks, UpperBoundsPassAndFail) {
 TEST(Checks, EnuRmseBoundWithoutGnssFusionFails) {
   Checks c;
   c.accuracy.enu_rmse_max = 1.0;
-  const auto ok = evaluateChecks(c, {{"enu_rmse_m", 0.7}}, nlohmann::json::object());
+  const auto ok = test::ownChecks(c, {{"enu_rmse_m", 0.7}}, nlohmann::json::object());
   ASSERT_EQ(ok.size(), 1u);
   EXPECT_EQ(ok[0].name, "accuracy.enu_rmse_m");
   EXPECT_TRUE(ok[0].passed);
-  EXPECT_FALSE(evaluateChecks(c, {{"enu_rmse_m", 1.2}}, nlohmann::json::object())[0].passed);
-  EXPECT_FALSE(evaluateChecks(c, {{"enu_rmse_m", nullptr}}, nlohmann::json::object())[0].passed);
+  EXPECT_FALSE(test::ownChecks(c, {{"enu_rmse_m", 1.2}}, nlohmann::json::object())[0].passed);
+  EXPECT_FALSE(test::ownChecks(c, {{"enu_rmse_m", nullptr}}, nlohmann::json::object())[0].passed);
 }
 
 TEST(Checks, MissingValueFails) {
   Checks c;
   c.accuracy.ate_rmse_max = 0.1;
   c.init.time_max_s = 1.5;
-  const auto r = evaluateChecks(c, {{"ate_rmse_m", nullptr}}, nlohmann::json::object());
+  const auto r = test::ownChecks(c, {{"ate_rmse_m", nullptr}}, nlohmann::json::object());
   ASSERT_EQ(r.size(), 2u);
   EXPECT_FALSE(r[0].passed);
   EXPECT_FALSE(r[1].passed);
@@ -42,9 +43,9 @@ TEST(Checks, MissingValueFails) {
 TEST(Checks, InitModeMustMatch) {
   Checks c;
   c.init.mode = "visual";
-  EXPECT_TRUE(evaluateChecks(c, {{"init_mode", "visual"}}, {})[0].passed);
-  EXPECT_FALSE(evaluateChecks(c, {{"init_mode", "stationary"}}, {})[0].passed);
-  EXPECT_FALSE(evaluateChecks(c, {{"init_mode", nullptr}}, {})[0].passed);
+  EXPECT_TRUE(test::ownChecks(c, {{"init_mode", "visual"}}, {})[0].passed);
+  EXPECT_FALSE(test::ownChecks(c, {{"init_mode", "stationary"}}, {})[0].passed);
+  EXPECT_FALSE(test::ownChecks(c, {{"init_mode", nullptr}}, {})[0].passed);
 }
 
 TEST(Checks, MustBeatBaselineWithTolerance) {
@@ -52,16 +53,41 @@ TEST(Checks, MustBeatBaselineWithTolerance) {
   c.baselines.must_beat = {"wheel_odometry", "eskf"};
   c.baselines.tolerance = 0.1;
   const nlohmann::json base = {{"wheel_odometry", {{"ate_rmse_m", 0.2}}}};
-  const auto r = evaluateChecks(c, {{"ate_rmse_m", 0.21}}, base);
+  const auto r = test::ownChecks(c, {{"ate_rmse_m", 0.21}}, base);
   ASSERT_EQ(r.size(), 2u);
   EXPECT_TRUE(r[0].passed);   // 0.21 <= 0.2 * 1.1
   EXPECT_NEAR(r[0].bound.get<double>(), 0.22, 1e-12);
   EXPECT_FALSE(r[1].passed);  // eskf was not run
   c.baselines.tolerance = -0.8;  // a margin: at most 0.2x the baseline ("5x worse without")
-  const auto m = evaluateChecks(c, {{"ate_rmse_m", 0.05}}, base);
+  const auto m = test::ownChecks(c, {{"ate_rmse_m", 0.05}}, base);
   EXPECT_FALSE(m[0].passed);  // 0.05 > 0.2 * 0.2
   EXPECT_NEAR(m[0].bound.get<double>(), 0.04, 1e-12);
-  EXPECT_TRUE(evaluateChecks(c, {{"ate_rmse_m", 0.039}}, base)[0].passed);
+  EXPECT_TRUE(test::ownChecks(c, {{"ate_rmse_m", 0.039}}, base)[0].passed);
+}
+
+TEST(Checks, CoverageIsAlwaysCheckedLast) {
+  Checks c;
+  c.accuracy.ate_rmse_max = 0.1;
+  const nlohmann::json cov = {{"from_s", 1.5}, {"frames", 100}, {"frames_with_pose", 90}, {"share", 0.9}};
+  auto r = evaluateChecks(c, {{"ate_rmse_m", 0.05}, {"coverage", cov}}, nlohmann::json::object());
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_EQ(r[1].name, "coverage");
+  EXPECT_FALSE(r[1].passed);  // 0.9 < 0.95 by default
+  EXPECT_NE(r[1].detail.find("90 of 100 camera frames from 1.5 s"), std::string::npos) << r[1].detail;
+  c.coverage_min = 0.9;
+  EXPECT_TRUE(evaluateChecks(c, {{"ate_rmse_m", 0.05}, {"coverage", cov}}, nlohmann::json::object())[1].passed);
+  r = evaluateChecks(c, {{"ate_rmse_m", 0.05}}, nlohmann::json::object());  // no coverage measured
+  EXPECT_FALSE(r[1].passed);
+}
+
+TEST(Checks, IllPosedAlignmentIsSaidInTheAccuracyChecks) {
+  Checks c;
+  c.accuracy.ate_rmse_max = 0.5;
+  const auto r = test::ownChecks(c, {{"ate_rmse_m", 0.2}, {"align", "se3"}, {"alignment_ill_posed", true},
+                                     {"alignment_rotation_leverage_deg", 40.0}},
+                                 nlohmann::json::object());
+  EXPECT_TRUE(r[0].passed);
+  EXPECT_NE(r[0].detail.find("ill-posed se3 alignment: a 40.0 deg rotation"), std::string::npos) << r[0].detail;
 }
 
 TEST(Metrics, VisualRejoinIsTheFirstSolveWithLandmarksAfterTheLastWindow) {
@@ -80,12 +106,12 @@ TEST(Metrics, VisualRejoinIsTheFirstSolveWithLandmarksAfterTheLastWindow) {
   Checks c;
   c.visual_rejoin.after = "occlusion";
   c.visual_rejoin.within_s = 1.0;
-  EXPECT_TRUE(evaluateChecks(c, {{"visual_rejoin", m}}, {})[0].passed);
-  const auto r = evaluateChecks(c, {{"visual_rejoin", never}}, {});
+  EXPECT_TRUE(test::ownChecks(c, {{"visual_rejoin", m}}, {})[0].passed);
+  const auto r = test::ownChecks(c, {{"visual_rejoin", never}}, {});
   EXPECT_FALSE(r[0].passed);  // never rejoined: fails, saying why
   EXPECT_NE(r[0].detail.find("no solve"), std::string::npos) << r[0].detail;
   c.visual_rejoin.within_s = 0.1;
-  EXPECT_FALSE(evaluateChecks(c, {{"visual_rejoin", m}}, {})[0].passed);
+  EXPECT_FALSE(test::ownChecks(c, {{"visual_rejoin", m}}, {})[0].passed);
 }
 
 TEST(Metrics, PercentileInterpolates) {

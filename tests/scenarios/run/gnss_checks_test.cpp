@@ -7,6 +7,7 @@
 
 #include "estimator/io/strict_yaml.hpp"
 #include "scenarios/run/checks.hpp"
+#include "tests/scenarios/run/own_checks.hpp"
 
 namespace gf {
 namespace {
@@ -76,7 +77,7 @@ TEST(GnssChecks, SharesAndComparisonsPassAndFail) {
   c.gnss.enu_must_beat = {"spp"};
   c.gnss.drift_must_beat = {"no_gnss"};
   const nlohmann::json base = {{"spp", {{"enu", {{"ate_rmse_m", 4.0}}}}}};
-  const auto r = evaluateChecks(c, gnssMetricsJson(0.95, 0.7), base);
+  const auto r = test::ownChecks(c, gnssMetricsJson(0.95, 0.7), base);
   ASSERT_EQ(r.size(), 4u);
   EXPECT_EQ(r[0].name, "gnss.lowspeed_gated_share");
   EXPECT_TRUE(r[0].passed);
@@ -90,7 +91,7 @@ TEST(GnssChecks, SharesAndComparisonsPassAndFail) {
   EXPECT_DOUBLE_EQ(r[3].bound.get<double>(), 0.7);
   auto worse = gnssMetricsJson(0.9, 0.9);
   worse["gnss"]["enu_drift"]["h_drift_pct"] = 0.8;
-  const auto w = evaluateChecks(c, worse, nlohmann::json::object());
+  const auto w = test::ownChecks(c, worse, nlohmann::json::object());
   EXPECT_FALSE(w[0].passed);  // 0.9 < 0.95
   EXPECT_TRUE(w[1].passed);
   EXPECT_FALSE(w[2].passed);  // spp did not run
@@ -102,12 +103,12 @@ TEST(GnssChecks, FastGatedShareIsAnUpperBound) {
   Checks c;
   c.gnss.fast_gated_max = 0.05;
   nlohmann::json m = {{"gnss", {{"fast_gated_share", 0.1}, {"lowspeed", {{"fast_gated", 2}, {"fast_epochs", 20}}}}}};
-  const auto r = evaluateChecks(c, m, nlohmann::json::object());
+  const auto r = test::ownChecks(c, m, nlohmann::json::object());
   ASSERT_EQ(r.size(), 1u);
   EXPECT_FALSE(r[0].passed);
   EXPECT_NE(r[0].detail.find("2 of 20 faster epochs"), std::string::npos) << r[0].detail;
   m["gnss"]["fast_gated_share"] = 0.0;
-  EXPECT_TRUE(evaluateChecks(c, m, nlohmann::json::object())[0].passed);
+  EXPECT_TRUE(test::ownChecks(c, m, nlohmann::json::object())[0].passed);
 }
 
 TEST(GnssChecks, EnuMustBeatUsesAVariantsEnuTrajectory) {
@@ -116,7 +117,7 @@ TEST(GnssChecks, EnuMustBeatUsesAVariantsEnuTrajectory) {
   // The variant's own entry holds its local trajectory (ENU meaningless); "<name>_enu" its ENU one.
   const nlohmann::json base = {{"no_lowspeed_gating", {{"enu", {{"ate_rmse_m", 50.0}}}}},
                                {"no_lowspeed_gating_enu", {{"enu", {{"ate_rmse_m", 0.7}}}}}};
-  const auto r = evaluateChecks(c, {{"enu_rmse_m", 0.8}}, base);
+  const auto r = test::ownChecks(c, {{"enu_rmse_m", 0.8}}, base);
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(r[0].name, "gnss.enu_beats.no_lowspeed_gating");
   EXPECT_FALSE(r[0].passed);  // 0.8 >= 0.7
@@ -133,12 +134,12 @@ TEST(GnssChecks, NotMeasurableFailsWithDetail) {
   m["gnss"]["nlos_rejected_share"] = nullptr;
   m["gnss"]["nlos"] = {{"error", "no GNSS truth log"}};
   m["gnss"]["enu_drift"]["h_drift_pct"] = nullptr;
-  const auto r = evaluateChecks(c, m, nlohmann::json::object());
+  const auto r = test::ownChecks(c, m, nlohmann::json::object());
   ASSERT_EQ(r.size(), 3u);
   for (const auto& x : r) EXPECT_FALSE(x.passed) << x.name;
   EXPECT_NE(r[0].detail.find("not measurable"), std::string::npos) << r[0].detail;
   EXPECT_NE(r[1].detail.find("no GNSS truth log"), std::string::npos) << r[1].detail;
-  const auto none = evaluateChecks(c, {{"ate_rmse_m", 0.1}}, nlohmann::json::object());  // GNSS off
+  const auto none = test::ownChecks(c, {{"ate_rmse_m", 0.1}}, nlohmann::json::object());  // GNSS off
   ASSERT_EQ(none.size(), 3u);
   EXPECT_FALSE(none[0].passed);
   EXPECT_NE(none[0].detail.find("GNSS off"), std::string::npos) << none[0].detail;
@@ -165,12 +166,12 @@ TEST(GnssChecks, GrowthWindowIsParsedAndCompared) {
   c.gnss.growth_must_beat = {"no_gnss"};
   nlohmann::json m = {{"gnss", {{"growth", {{"estimator", {{"growth_m", 1.2}}},
                                             {"baselines", {{"no_gnss", {{"growth_m", 2.2}}}}}}}}}};
-  auto r = evaluateChecks(c, m, nlohmann::json::object());
+  auto r = test::ownChecks(c, m, nlohmann::json::object());
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(r[0].name, "gnss.growth_beats.no_gnss");
   EXPECT_TRUE(r[0].passed) << r[0].detail;
   m["gnss"]["growth"]["estimator"]["growth_m"] = 2.5;
-  EXPECT_FALSE(evaluateChecks(c, m, nlohmann::json::object())[0].passed);
+  EXPECT_FALSE(test::ownChecks(c, m, nlohmann::json::object())[0].passed);
 }
 
 }  // namespace

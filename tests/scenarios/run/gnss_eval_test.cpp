@@ -127,7 +127,7 @@ TEST(GnssEval, DriftWithoutEnuTrajectoryIsNull) {
   EXPECT_TRUE(m.contains("error"));
 }
 
-TEST(GnssEval, GrowthPlacesLocalAtTheWindowStart) {
+TEST(GnssEval, GrowthPlacesEveryTrajectoryAtTheWindowStart) {
   const auto truth = lineTruth(30, [](double) { return 1.0; });
   // ENU estimate: 0.2 m north at t <= 10 s, then the offset grows by 0.05 m/s.
   std::vector<StampedPose> enu, local;
@@ -138,8 +138,11 @@ TEST(GnssEval, GrowthPlacesLocalAtTheWindowStart) {
   for (double t = 0; t <= 30 + 1e-9; t += 1)
     local.push_back({t, Pose(q.conjugate(), q.conjugate() * Eigen::Vector3d(1.03 * t, 0, 0) + Eigen::Vector3d(7, 3, 0))});
   const auto m = errorGrowthMetrics(truth, enu, {{"no_gnss", local}}, 10.0, 20.0);
-  EXPECT_NEAR(m["estimator"]["h_error_start_m"].get<double>(), 0.2, 1e-9);
-  EXPECT_NEAR(m["estimator"]["growth_m"].get<double>(), 0.5, 1e-9);  // 0.05 m/s over 10 s
+  // The estimator is placed like the baseline: zero error at the start, 0.05 m/s over 10 s.
+  EXPECT_NEAR(m["estimator"]["h_error_start_m"].get<double>(), 0.0, 1e-9);
+  EXPECT_NEAR(m["estimator"]["growth_m"].get<double>(), 0.5, 1e-9);
+  EXPECT_NEAR(m["estimator"]["as_is"]["h_error_start_m"].get<double>(), 0.2, 1e-9);
+  EXPECT_NEAR(m["estimator"]["as_is"]["h_error_end_m"].get<double>(), 0.7, 1e-9);
   const auto& b = m["baselines"]["no_gnss"];
   EXPECT_NEAR(b["h_error_start_m"].get<double>(), 0.0, 1e-9);         // placed at 10 s
   EXPECT_NEAR(b["growth_m"].get<double>(), 0.03 * 10, 1e-6);          // 3 % of the 10 m driven

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "scenarios/run/checks.hpp"
+#include "tests/scenarios/run/own_checks.hpp"
 #include "scenarios/run/gnss_eval.hpp"
 
 namespace gf {
@@ -44,13 +45,20 @@ GnssCheck bounds() {
   return c;
 }
 
+/// The outage checks by name: [0] degraded_within_s, [1] recovered_within_s, [2]
+/// degraded_not_early, [3] recovered_not_early, [4] degraded_false_events.
 std::vector<CheckResult> check(const nlohmann::json& outage) {
   Checks cs;
   cs.gnss = bounds();
   nlohmann::json m = {{"gnss", {{"outage", outage}}}};
+  const char* order[] = {"gnss.degraded_within_s", "gnss.recovered_within_s", "gnss.degraded_not_early",
+                         "gnss.recovered_not_early", "gnss.degraded_false_events"};
+  const auto all = test::ownChecks(cs, m, nlohmann::json::object());
   std::vector<CheckResult> out;
-  for (const auto& r : evaluateChecks(cs, m, nlohmann::json::object()))
-    if (r.name.rfind("gnss.", 0) == 0) out.push_back(r);
+  for (const char* name : order)
+    for (const auto& r : all)
+      if (r.name == name) out.push_back(r);
+  EXPECT_EQ(out.size(), 5u);
   return out;
 }
 
@@ -63,9 +71,34 @@ TEST(GnssOutage, DelaysFromTheTruthEpochs) {
   EXPECT_EQ(m["counts"]["graded"], 1);
   EXPECT_EQ(m["counts"]["degraded_outside_outages"], 0);
   const auto r = check(m);
-  ASSERT_EQ(r.size(), 2u);
+  ASSERT_EQ(r.size(), 5u);
+  for (const auto& c : r) EXPECT_TRUE(c.passed) << c.name << ": " << c.detail;
+}
+
+TEST(GnssOutage, EventsBeforeTheTruthEpochFail) {
+  const auto log = log1Hz(60, 20, 40, 1);  // outage epochs 20..39, back at 40
+  OutageTruth truth = kTruth;
+  truth.early_tolerance_s = 1.0 / 15;
+  // Degraded 0.05 s early (within a frame) passes; recovered 2 s early fails.
+  auto r = check(outageEventMetrics({ev(19.95, "gnss_degraded"), ev(38, "gnss_recovered")}, &log, truth));
   EXPECT_TRUE(r[0].passed) << r[0].detail;
-  EXPECT_TRUE(r[1].passed) << r[1].detail;
+  EXPECT_TRUE(r[2].passed) << r[2].detail;
+  EXPECT_TRUE(r[1].passed) << r[1].detail;  // -2 s <= 5 s: the upper bound alone would pass it
+  EXPECT_FALSE(r[3].passed) << r[3].detail;
+  // Degraded 3 s early: the upper bound passes, not-early fails.
+  r = check(outageEventMetrics({ev(17, "gnss_degraded"), ev(41, "gnss_recovered")}, &log, truth));
+  EXPECT_TRUE(r[0].passed) << r[0].detail;
+  EXPECT_FALSE(r[2].passed) << r[2].detail;
+}
+
+TEST(GnssOutage, StrayDegradedEventsFail) {
+  const auto log = log1Hz(60, 20, 40, 1);
+  const auto r = check(outageEventMetrics(
+      {ev(5, "gnss_degraded"), ev(6, "gnss_recovered"), ev(21, "gnss_degraded"), ev(42, "gnss_recovered")}, &log,
+      kTruth));
+  EXPECT_TRUE(r[0].passed) << r[0].detail;
+  EXPECT_FALSE(r[4].passed) << r[4].detail;
+  EXPECT_NE(r[4].detail.find("1 gnss_degraded events outside"), std::string::npos) << r[4].detail;
 }
 
 TEST(GnssOutage, LateOrMissingEventsFail) {
@@ -85,14 +118,14 @@ TEST(GnssOutage, LateOrMissingEventsFail) {
   EXPECT_FALSE(r[0].passed);
 }
 
-TEST(GnssOutage, OutageToTheRunEndHasNothingToRecover) {
+TEST(GnssOutage, OutageToTheRunEndLeavesRecoveryUnmeasured) {
   const auto log = log1Hz(30, 20, 40, 0);  // the run ends inside the outage
   const auto m = outageEventMetrics({ev(21, "gnss_degraded")}, &log, kTruth);
   EXPECT_EQ(m["counts"]["open_at_run_end"], 1);
   const auto r = check(m);
   EXPECT_TRUE(r[0].passed);
-  EXPECT_TRUE(r[1].passed);
-  EXPECT_NE(r[1].detail.find("not applicable"), std::string::npos) << r[1].detail;
+  EXPECT_FALSE(r[1].passed);  // a recovery check that cannot be measured does not pass
+  EXPECT_NE(r[1].detail.find("not measured"), std::string::npos) << r[1].detail;
 }
 
 TEST(GnssOutage, ShortDipsAreNotGradedAndStrayEventsCounted) {

@@ -94,7 +94,8 @@ TEST(RecordTruth, SegmentNeedsTheSimulator) {
 TEST(RecordTruth, RunFolderCarriesTruthAndGradesLabelDetections) {
   tinyScenario();  // writes the file
   const Scenario s = loadScenario(::testing::TempDir() + "/record_truth.yaml", false,
-                            {"checks.detections=[{truth: wheel_invalid, event: wheel_anomaly}]"});
+                            {"checks.detections=[{truth: wheel_invalid, event: wheel_anomaly}]",
+                             "checks.grade_from_s=0"});  // a 1.5 s run: grade every frame
   RunOptions opts;
   opts.out_dir = (fs::path(::testing::TempDir()) / "record_truth_run").string();
   fs::remove_all(opts.out_dir);
@@ -111,7 +112,7 @@ TEST(RecordTruth, RunFolderCarriesTruthAndGradesLabelDetections) {
   EXPECT_GT(d["truth_frames"].get<int>(), 0);
   int invalid = 0;
   for (const auto& l : labels) invalid += l.wheel_invalid;
-  EXPECT_EQ(d["truth_frames"].get<int>(), invalid);  // every estimator frame is a camera frame
+  EXPECT_EQ(d["truth_frames"].get<int>(), invalid);  // every camera frame is graded
 }
 
 std::string slurp(const fs::path& p) {
