@@ -9,6 +9,12 @@ description: >
 world: campus
 duration: 140
 seed: 11
+ci_variant: full
+ci_variant_reason: >
+  quick run (30 s, 160x120, seed 11, 2026-12-22) under the posyaw gauge: local ATE 1.43 % of the
+  distance > 1.0 % (0.503 m; se3 0.179 m), ENU RMSE 1.107 m: 30 s leave 23 GNSS epochs after the
+  init and the vertical error (#28) is not yet bounded by GNSS. Full run (140 s): 0.375 %, ENU
+  0.371 m. CI gates the full run (~140 s).
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   lookahead_m: 1.0

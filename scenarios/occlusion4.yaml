@@ -6,6 +6,12 @@ description: >
 world: office
 duration: 60
 seed: 4
+ci_variant: full
+ci_variant_reason: >
+  quick run (20 s, 320x240, seed 4, 2026-12-22) under the posyaw gauge: ATE 0.0297 m vs the
+  ESKF's 0.0283 m, beats.eskf fails by 5 % (se3 hid it: 0.0206 vs 0.0219 m); over 20 s the ESKF
+  has not drifted yet and the estimator's vertical error (#28) decides. The full run is the
+  scenario: 0.0267 m vs 0.130 m. CI gates the full run (~35 s).
 gating: true
 gating_reason: >
   quick run (seed 4, gauge_hold always + gauge_hold_prior, the default since #7's prior move e76a601): wheel_dynamic init at 0.4 s, ATE 0.0208 m <= 0.15 m, beats the ESKF (0.0219 m): passes. Full run (60 s): ATE 0.024 m, ESKF 0.130 m: passes, gating. gauge_hold off: 0.243 m (a vision-free window drifts ~1 deg/frame in its yaw gauge); the hold without moving the marginalization prior: always 0.018 m but office3 0.028 -> 0.046 m.

@@ -7,6 +7,12 @@ description: >
 world: rough
 duration: 50
 seed: 13
+ci_variant: full
+ci_variant_reason: >
+  quick run (16 s, 7 m straight with a stop, 320x240, seed 13, 2026-12-22) under the posyaw
+  gauge: ATE 0.127 m > 0.11 m and above wheel odometry's 0.041 m (se3 hid the vertical error:
+  0.040 m); full run (50 s, out and back over the bumps): 0.036 m vs 0.131 m. CI gates the full
+  run (~30 s).
 # Gating since 26c9db4 (gauge_hold always, ed1469d): quick run (seed 13) ATE 0.0399 m <= 0.11 m
 # and below wheel odometry (0.0418 m, a 5 % margin; it was 0.071-0.082 m with the hold off).
 gating: true

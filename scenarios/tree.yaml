@@ -43,6 +43,4 @@ quick:
   sensors:
     camera: {width: 160, height: 120}
   # 45 s: 39 s of GNSS after the init, the last 19 s under the crowns (no usable satellite);
-  # measured quick ENU RMSE 0.77 m (SPP 28.1 m, spp_loose 7.05 m).
-  checks:
-    accuracy: {enu_rmse_max: 1.5}
+  # the full run's ENU bound holds here too (2026-12-22, seed 12: 0.636 m; SPP 28.1 m).

@@ -40,7 +40,7 @@ foreach(d ${GF_TEST_DIRS})
 endforeach()
 
 # Scenario tests: the quick variant of every gating scenario (label `scenario`, default CI);
-# full-size versions under label `scenario_full`. A scenario with `gating: false` is run only
+# full-size versions under label `scenario_full` (under `scenario` for `ci_variant: full`). A scenario with `gating: false` is run only
 # by `groundfusion suite` (its summary shows the result).
 file(GLOB GF_SCENARIO_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
 foreach(f ${GF_SCENARIO_FILES})
@@ -49,13 +49,20 @@ foreach(f ${GF_SCENARIO_FILES})
   if(gating_line)
     continue()
   endif()
-  add_test(NAME scenario.${sname}.quick
-           COMMAND groundfusion run ${f} --quick --quiet --out ${CMAKE_BINARY_DIR}/runs/${sname}-quick)
-  set_tests_properties(scenario.${sname}.quick PROPERTIES LABELS scenario TIMEOUT 1200
-                       ENVIRONMENT "GF_DATA_DIR=${CMAKE_SOURCE_DIR}")
+  # `ci_variant: full`: the quick variant is no faithful replica, the default CI gates the full run.
+  file(STRINGS ${f} full_line REGEX "^ci_variant:[ ]*full")
+  set(full_label scenario_full)
+  if(full_line)
+    set(full_label scenario)
+  else()
+    add_test(NAME scenario.${sname}.quick
+             COMMAND groundfusion run ${f} --quick --quiet --out ${CMAKE_BINARY_DIR}/runs/${sname}-quick)
+    set_tests_properties(scenario.${sname}.quick PROPERTIES LABELS scenario TIMEOUT 1200
+                         ENVIRONMENT "GF_DATA_DIR=${CMAKE_SOURCE_DIR}")
+  endif()
   add_test(NAME scenario.${sname}.full
            COMMAND groundfusion run ${f} --quiet --out ${CMAKE_BINARY_DIR}/runs/${sname})
-  set_tests_properties(scenario.${sname}.full PROPERTIES LABELS scenario_full TIMEOUT 3600
+  set_tests_properties(scenario.${sname}.full PROPERTIES LABELS ${full_label} TIMEOUT 3600
                        ENVIRONMENT "GF_DATA_DIR=${CMAKE_SOURCE_DIR}")
 endforeach()
 

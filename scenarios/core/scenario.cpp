@@ -104,6 +104,12 @@ void parseTop(StrictMap& top, Scenario& s) {
   top.get("gating_reason", s.gating_reason);
   if (!s.gating && s.gating_reason.empty())
     top.fail(top.node()["gating"], "key 'gating' is false: expected 'gating_reason' (measured value and why)");
+  top.get("ci_variant", s.ci_variant);
+  top.get("ci_variant_reason", s.ci_variant_reason);
+  if (s.ci_variant != "quick" && s.ci_variant != "full")
+    top.fail(top.node()["ci_variant"], "key 'ci_variant': expected quick or full");
+  if (s.ci_variant == "full" && s.ci_variant_reason.empty())
+    top.fail(top.node()["ci_variant"], "key 'ci_variant' is full: expected 'ci_variant_reason' (why the quick run does not gate)");
   if (top.has("quick")) top.raw("quick");  // already merged when --quick
   s.sim.world_path = resolveWorld(top, s.world);
   s.sim.robot_path = assetPath("robot/robot.xml");

@@ -115,6 +115,13 @@ struct Scenario {
   std::string world;           // world name: assets/worlds/<world>.xml
   bool gating = true;          // false: reported but not gating CI
   std::string gating_reason;   // required when gating is false: measured value and why
+  // "quick" (default): CI gates the quick variant; "full": the quick variant is not a faithful
+  // replica (its reason in ci_variant_reason), so CI runs the full size and the quick run
+  // reports without gating.
+  std::string ci_variant = "quick";
+  std::string ci_variant_reason;
+  /// Whether this run's verdict gates (a quick run of a ci_variant: full scenario does not).
+  bool gatesThisRun() const { return gating && !(quick && ci_variant == "full"); }
   bool quick = false;          // the --quick variant was applied
   sim::SimConfig sim;          // world/robot paths resolved, duration, seed, route, sensors, faults
   std::string estimator_config;               // path (relative to assets/ or absolute)

@@ -140,7 +140,9 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
     jchecks.push_back(c.toJson());
   }
   out.results = {{"scenario", s.name}, {"seed", s.sim.seed}, {"quick", s.quick},
-                 {"gating", s.gating}, {"gating_reason", s.gating_reason},
+                 {"gating", s.gatesThisRun()},
+                 {"gating_reason", s.gatesThisRun() || !s.gating ? s.gating_reason
+                                                                 : "ci_variant full: " + s.ci_variant_reason},
                  {"passed", out.passed}, {"validity", toJson(rec.validity)}, {"checks", jchecks}, {"metrics", metrics},
                  {"baselines", baselines}, {"timing", timingJson(rec)}};
   if (opts.plots) {
