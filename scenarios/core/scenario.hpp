@@ -92,12 +92,21 @@ struct VisualRejoinCheck {
   bool enabled() const { return !after.empty(); }
 };
 
+/// A regression bound beside a paper bound: the named check's value must stay at or below
+/// `max` (mean + 3 std of a Monte-Carlo run, recorded in `source`).
+struct RegressionBound {
+  std::string check;   // a check name, e.g. "accuracy.ate_rmse_m"
+  double max = 0;
+  std::string source;  // where max was measured (docs/montecarlo.md, date, seeds)
+};
+
 struct Checks {
   // Every check grades the camera frames from grade_from_s on (< 0: the init check's bound, or
   // kDefaultGradeFrom without one); coverage: share of them with an estimated pose.
   static constexpr double kDefaultGradeFrom = 1.5;  // s, the paper's initialization times (1.3-1.4 s)
   double grade_from_s = -1;
   double coverage_min = 0.95;
+  std::vector<RegressionBound> regression;
   double gradeFrom() const { return grade_from_s >= 0 ? grade_from_s : init.time_max_s >= 0 ? init.time_max_s : kDefaultGradeFrom; }
   AccuracyCheck accuracy;
   InitCheck init;

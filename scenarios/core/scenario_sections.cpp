@@ -137,6 +137,19 @@ void parseFaults(const YAML::Node& list, const std::string& file, double duratio
 void parseChecks(StrictMap m, Checks& out) {
   m.getInRange("grade_from_s", out.grade_from_s, 0.0, 36000.0);
   m.getInRange("coverage_min", out.coverage_min, 0.0, 1.0);
+  if (m.has("regression")) {
+    const YAML::Node l = m.raw("regression");
+    if (!l.IsSequence()) m.fail(l, "key 'checks.regression': expected a list of {check, max, source}");
+    for (std::size_t i = 0; i < l.size(); ++i) {
+      StrictMap r(l[i], m.file(), "checks.regression[" + std::to_string(i) + "]");
+      RegressionBound b;
+      r.require("check", b.check);
+      r.require("max", b.max);
+      r.require("source", b.source);
+      r.finish();
+      out.regression.push_back(b);
+    }
+  }
   if (m.has("accuracy")) {
     StrictMap a = m.child("accuracy");
     out.accuracy.enabled = true;

@@ -1,5 +1,6 @@
 #include "scenarios/run/checks.hpp"
 
+#include <algorithm>
 #include <initializer_list>
 
 #include <fmt/format.h>
@@ -233,6 +234,16 @@ std::vector<CheckResult> evaluateChecks(const Checks& checks, const nlohmann::js
   }
   gnssChecks(checks.gnss, metrics, baselines, out);
   dynamicFeatureChecks(checks.dynamic_features, metrics, out);
+  for (const auto& b : checks.regression) {  // after the checks they name
+    const auto it = std::find_if(out.begin(), out.end(), [&](const CheckResult& c) { return c.name == b.check; });
+    if (it == out.end()) {
+      out.push_back({b.check + ".regression", nullptr, b.max, false, "no check named '" + b.check + "' in this scenario"});
+      continue;
+    }
+    const nlohmann::json v = it->value;
+    out.push_back(upperBound(b.check + ".regression", v, b.max, ""));
+    out.back().detail += "(regression bound: " + b.source + ")";
+  }
   {  // always: an estimator that outputs nothing for a span cannot pass on the rest
     const nlohmann::json cov = at(metrics, {"coverage", "share"});
     CheckResult r = lowerBound("coverage", cov, checks.coverage_min,

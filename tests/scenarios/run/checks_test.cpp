@@ -90,6 +90,20 @@ TEST(Checks, IllPosedAlignmentIsSaidInTheAccuracyChecks) {
   EXPECT_NE(r[0].detail.find("ill-posed se3 alignment: a 40.0 deg rotation"), std::string::npos) << r[0].detail;
 }
 
+TEST(Checks, RegressionBoundFollowsTheNamedCheck) {
+  Checks c;
+  c.accuracy.ate_rmse_max = 0.14;  // the paper's bound
+  c.regression = {{"accuracy.ate_rmse_m", 0.03, "10 seeds"}, {"accuracy.drift_pct", 1.0, "typo"}};
+  const auto r = test::ownChecks(c, {{"ate_rmse_m", 0.05}}, nlohmann::json::object());
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_TRUE(r[0].passed);   // within the paper's bound
+  EXPECT_EQ(r[1].name, "accuracy.ate_rmse_m.regression");
+  EXPECT_FALSE(r[1].passed);  // a regression against the measured spread
+  EXPECT_NE(r[1].detail.find("10 seeds"), std::string::npos) << r[1].detail;
+  EXPECT_FALSE(r[2].passed);  // names no check of the scenario: said, and fails
+  EXPECT_NE(r[2].detail.find("no check named 'accuracy.drift_pct'"), std::string::npos) << r[2].detail;
+}
+
 TEST(Metrics, VisualRejoinIsTheFirstSolveWithLandmarksAfterTheLastWindow) {
   const std::vector<Event> ev{{toNs(1.0), "solver", {{"landmarks", 30}}},   // before: ignored
                               {toNs(8.0), "solver", {{"landmarks", 0}}},    // still blind
