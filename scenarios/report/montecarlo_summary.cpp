@@ -135,18 +135,30 @@ void writeMonteCarloSummary(const std::string& out_dir, const std::vector<Seeded
     << "Reproduce: `" << command << "`. A check's value is mean ± std over the seeds whose run measured "
        "it; `passes` counts the seeds on which it held. An invalid run (the world did not do what the "
        "file declares) is counted apart and is not a pass.\n\n"
-    << "| scenario | gating | seeds | passed | invalid | ATE posyaw [m] | ATE se3 [m] | coverage |\n"
-    << "|---|---|---|---|---|---|---|---|\n";
+    << "| scenario | gating | seeds | passed | invalid | ATE posyaw [m] | ATE se3 [m] | coverage | "
+       "detection recall: frames / events |\n"
+    << "|---|---|---|---|---|---|---|---|---|\n";
   const auto fig = [](const nlohmann::json& s, const std::string& name) {
     for (const auto& f : s.value("figures", nlohmann::json::array()))
       if (f["name"] == name && f["count"].get<int>() > 0)
         return fmt::format("{:.4g} ± {:.2g}", f["mean"].get<double>(), f["std"].get<double>());
     return std::string("—");
   };
+  const auto detections = [&](const nlohmann::json& s) {  // "key: frames / events" per detection
+    std::string out;
+    for (const auto& f : s.value("figures", nlohmann::json::array())) {
+      const std::string name = f["name"].get<std::string>();
+      const std::string tag = " recall (frames)";
+      if (name.size() <= tag.size() || name.compare(name.size() - tag.size(), tag.size(), tag) != 0) continue;
+      const std::string key = name.substr(0, name.size() - tag.size());
+      out += (out.empty() ? "" : "; ") + key + ": " + fig(s, name) + " / " + fig(s, key + " recall (events)");
+    }
+    return out.empty() ? std::string("—") : out;
+  };
   for (const auto& s : j["scenarios"])
     o << "| " << s.value("scenario", s["file"].get<std::string>()) << " | " << (s.value("gating", true) ? "yes" : "no")
       << " | " << s["runs"] << " | " << s["passed"] << " | " << s["invalid"] << " | " << fig(s, "ATE posyaw [m]")
-      << " | " << fig(s, "ATE se3 [m]") << " | " << fig(s, "coverage") << " |\n";
+      << " | " << fig(s, "ATE se3 [m]") << " | " << fig(s, "coverage") << " | " << detections(s) << " |\n";
   for (const auto& s : j["scenarios"]) {
     o << "\n## " << s.value("scenario", s["file"].get<std::string>()) << "\n\nSeeds " << s["seeds"].dump()
       << "; passed " << s["passed"] << " of " << s["runs"] << ", invalid " << s["invalid"] << ", errors "

@@ -44,10 +44,21 @@ std::vector<std::string> scenarioFiles(const std::vector<std::string>& inputs) {
   return files;
 }
 
+/// Exit code of a finished run read back from its results.json (resumed Monte-Carlo runs);
+/// -1 when the folder holds no complete results (results.json is written last).
+int finishedExitCode(const std::string& dir) {
+  const SuiteEntry e = loadSuiteEntry("", dir, 0);
+  if (!e.results.is_object() || !e.results.contains("checks") || !e.results.contains("passed")) return -1;
+  if (e.results.contains("validity") && e.results["validity"]["valid"] == false) return 2;
+  return e.results["passed"].get<bool>() ? 0 : 1;
+}
+
 /// `suite --seeds N`: every scenario on N seeds (its own, then the next N-1), one run folder per
-/// seed, and the Monte-Carlo summary beside the usual one (which lists every run).
+/// seed, and the Monte-Carlo summary beside the usual one (which lists every run). Resumable: a
+/// run whose folder holds a complete results.json is not run again.
 int runMonteCarlo(const SuiteArgs& a, const std::vector<std::string>& files) {
   std::vector<ChildRun> runs;
+  std::vector<std::size_t> run_entry;  // entry index of each child run
   std::vector<SeededEntry> entries;
   for (const auto& file : files) {
     const Scenario s = loadScenario(file, a.quick, a.sets);
@@ -58,15 +69,25 @@ int runMonteCarlo(const SuiteArgs& a, const std::vector<std::string>& files) {
       if (a.quick) r.args.push_back("--quick");
       for (const auto& x : a.sets) { r.args.push_back("--set"); r.args.push_back(x); }
       fs::create_directories(fs::path(dir).parent_path());
-      runs.push_back(r);
       entries.push_back({{file, dir, 0, true, nullptr}, seed});
+      const int done = finishedExitCode(dir);
+      if (done >= 0) {
+        entries.back().run = loadSuiteEntry(file, dir, done);
+        continue;
+      }
+      runs.push_back(r);
+      run_entry.push_back(entries.size() - 1);
     }
   }
+  if (runs.size() < entries.size())
+    std::cout << "suite: " << entries.size() - runs.size() << " of " << entries.size()
+              << " runs already complete (results.json), not run again\n";
   const auto t0 = std::chrono::steady_clock::now();
-  runChildren(runs, a.jobs, [&](std::size_t i, int code) {
-    entries[i].run = loadSuiteEntry(entries[i].run.file, entries[i].run.run_dir, code);
-    std::cout << "  " << (code == 0 ? "pass" : code == 2 ? "INVALID/ERROR" : "FAIL") << "  " << entries[i].run.file
-              << " seed " << entries[i].seed << " (exit " << code << ")\n";
+  runChildren(runs, a.jobs, [&](std::size_t k, int code) {
+    SeededEntry& e = entries[run_entry[k]];
+    e.run = loadSuiteEntry(e.run.file, e.run.run_dir, code);
+    std::cout << "  " << (code == 0 ? "pass" : code == 2 ? "INVALID/ERROR" : "FAIL") << "  " << e.run.file
+              << " seed " << e.seed << " (exit " << code << ")\n";
   });
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::vector<SuiteEntry> flat;
