@@ -18,6 +18,11 @@ faults:
 # detection 0.47 m); full ATE 0.046 m, recall 0.98, latency 0.47 s (without: 0.87 m).
 estimator:
   baselines: [wheel_odometry, no_anomaly_detection]
+# Monte-Carlo (docs/montecarlo.md, `groundfusion suite scenarios/anomaly.yaml --seeds 10 --jobs
+# 2`, full size, 2026-12-22): passed 9 of 10; ATE posyaw 0.0488 ± 0.029 m (seed 14: 0.111 m >
+# 0.10 m), se3 0.0101 ± 0.0021 m; carpet_pull recall 0.988 ± 0.006 per frame, 10 of 10 events,
+# latency 0.18 ± 0.06 s; regression bound mean + 3 std = 0.135 m is above the 0.10 m bound: the
+# bound gates.
 checks:
   accuracy: {ate_rmse_max: 0.10}
   # Issue #7: ATE <= 0.5x the same run without anomaly detection (paper: 0.07 vs 0.62 m).

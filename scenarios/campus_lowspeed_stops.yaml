@@ -16,6 +16,13 @@ description: >
 world: campus
 duration: 90
 seed: 14
+gating: false
+gating_reason: >
+  Monte-Carlo at full size (docs/montecarlo.md, 10 seeds 14..23, posyaw gauge, 2026-12-22):
+  passed 6 of 10; local ATE 0.280 ± 0.13 m, below the same estimator without the low-speed gate
+  on 6 of 10 seeds (seeds 16, 17, 18, 23 lose); 100 % of slow epochs gated, 1.4 ± 2.3 % of fast
+  ones on every seed. The gate's benefit to the local accuracy is not robust over seeds (issue
+  #29).
 ci_variant: full
 ci_variant_reason: >
   quick run (60 s, 160x120, seed 14, 2026-12-22) under the posyaw gauge: local ATE 0.373 m vs

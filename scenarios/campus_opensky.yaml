@@ -38,7 +38,13 @@ estimator:
   # GNSS fusion (#8) on: anchor filter (estimator/gnss_fusion/anchor_filter.hpp), weights from
   # the receiver's reported std plus 0.3 m / sin(el) of model error, Huber 1.5.
   set: {gnss.enable: true, gnss.pr_sigma_m: 0.3, gnss.huber_pr: 1.5}
+# Monte-Carlo (docs/montecarlo.md, `groundfusion suite scenarios/campus_opensky.yaml --seeds 10
+# --jobs 2`, full size, 2026-12-22): passed 9 of 10; local ATE 0.478 ± 0.13 % of the distance,
+# ENU RMSE 0.743 ± 0.30 m (seed 14: 1.437 m > 1.0 m), ENU below SPP and drift below no_gnss on 10
+# of 10; ENU: mean + 3 std = 1.64 m is above the 1.0 m bound: the bound gates.
 checks:
+  regression:
+    - {check: accuracy.ate_pct, max: 0.86, source: "docs/montecarlo.md, 10 seeds full size (scenario seed + 0..9), 2026-12-22, mean + 3 std"}
   # Measured full (seed 11, 2026-12-14): ENU RMSE 0.399 m (H 0.240, V 0.319) vs SPP 4.35 m and
   # spp_loose 1.73 m; local ATE 0.447 m (GNSS does not move the local poses).
   accuracy: {ate_pct_max: 1.0, enu_rmse_max: 1.0}

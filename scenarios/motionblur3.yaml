@@ -25,7 +25,14 @@ faults:
   - {type: motion_blur, start: 0, end: 20, exposure_s: 0.03}
 estimator:
   baselines: [wheel_odometry, eskf]
+# Monte-Carlo (docs/montecarlo.md, `groundfusion suite scenarios/motionblur3.yaml --seeds 10
+# --jobs 2`, full size, 2026-12-22): passed 10 of 10; ATE posyaw 0.0162 ± 0.0026 m (the 0.26 m
+# bound is the paper's real-data figure; the sim is far kinder (exact calibration, no lens
+# distortion: issue 'Sensor realism'), so the regression bound below gates); init 0.467 s on
+# every seed (the 1.5 s bound: the paper's 1.30 s on real data, rounded up).
 checks:
+  regression:
+    - {check: accuracy.ate_rmse_m, max: 0.025, source: "docs/montecarlo.md, 10 seeds full size (scenario seed + 0..9), 2026-12-22, mean + 3 std"}
   accuracy: {ate_rmse_max: 0.26}
   init: {mode: wheel_dynamic, time_max_s: 1.5}
   baselines: {must_beat: [eskf]}

@@ -29,7 +29,15 @@ faults:
   - {type: occlusion, start: 0, end: 8, fraction: 1.0}
 estimator:
   baselines: [wheel_odometry, eskf]
+# Monte-Carlo (docs/montecarlo.md, `groundfusion suite scenarios/occlusion4.yaml --seeds 10
+# --jobs 2`, full size, 2026-12-22): passed 10 of 10; ATE posyaw 0.0269 ± 0.0070 m (the 0.15 m
+# bound is the paper's real-data figure; the sim is far kinder (exact calibration, no lens
+# distortion: issue 'Sensor realism'), so the regression bound below gates); init 0.4 s, visual
+# rejoin 0.4 s on every seed (1.5 s / 1.0 s: the paper's init time and issue #7's rejoin
+# requirement).
 checks:
+  regression:
+    - {check: accuracy.ate_rmse_m, max: 0.048, source: "docs/montecarlo.md, 10 seeds full size (scenario seed + 0..9), 2026-12-22, mean + 3 std"}
   accuracy: {ate_rmse_max: 0.15}
   init: {mode: wheel_dynamic, time_max_s: 1.5}
   # Issue #7: visual factors rejoin within 1 s after the occlusion ends (first solve with landmarks)

@@ -24,7 +24,16 @@ sensors:
 estimator:
   config: config/estimator.yaml
   baselines: [wheel_odometry, gyro_wheel, eskf, vio_no_wheel]
+# Monte-Carlo (docs/montecarlo.md, `groundfusion suite scenarios/office3.yaml --seeds 10 --jobs
+# 2`, full size, 2026-12-22): passed 10 of 10; ATE posyaw 0.0219 ± 0.0083 m, 0.088 ± 0.033 % of
+# the distance (the 0.10 m / 0.5 % bounds are below the paper's real-data 0.14 m; the sim is far
+# kinder (exact calibration, no lens distortion: issue 'Sensor realism'), so the regression
+# bounds below gate); wheel-anomaly false alarms 0.0024 ± 0.0020 of the frames (0.02: issue #7's tolerance);
+# init 0.467 s.
 checks:
+  regression:
+    - {check: accuracy.ate_rmse_m, max: 0.047, source: "docs/montecarlo.md, 10 seeds full size (scenario seed + 0..9), 2026-12-22, mean + 3 std"}
+    - {check: accuracy.ate_pct, max: 0.19, source: "docs/montecarlo.md, 10 seeds full size (scenario seed + 0..9), 2026-12-22, mean + 3 std"}
   accuracy: {ate_rmse_max: 0.10, ate_pct_max: 0.5}
   init: {mode: visual, time_max_s: 1.5}
   baselines: {must_beat: [wheel_odometry, vio_no_wheel]}

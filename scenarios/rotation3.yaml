@@ -17,7 +17,13 @@ estimator:
   baselines: [wheel_odometry, gyro_wheel]
 # The paper's check is the ATE bound alone: in pure rotation, wheel odometry's position is
 # exact by construction (quick run: 3e-5 m), so "beats wheel odometry" says nothing here.
+# Monte-Carlo (docs/montecarlo.md, `groundfusion suite scenarios/rotation3.yaml --seeds 10 --jobs
+# 2`, full size, 2026-12-22): passed 10 of 10; ATE posyaw 0.00252 ± 0.00036 m (the 0.08 m bound
+# is the paper's real-data figure; the sim is far kinder (exact calibration, no lens distortion:
+# issue 'Sensor realism'), so the regression bound below gates).
 checks:
+  regression:
+    - {check: accuracy.ate_rmse_m, max: 0.0036, source: "docs/montecarlo.md, 10 seeds full size (scenario seed + 0..9), 2026-12-22, mean + 3 std"}
   accuracy: {ate_rmse_max: 0.08}
 quick:
   duration: 12

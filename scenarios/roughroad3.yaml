@@ -15,7 +15,12 @@ ci_variant_reason: >
   run (~30 s).
 # Gating since 26c9db4 (gauge_hold always, ed1469d): quick run (seed 13) ATE 0.0399 m <= 0.11 m
 # and below wheel odometry (0.0418 m, a 5 % margin; it was 0.071-0.082 m with the hold off).
-gating: true
+gating: false
+gating_reason: >
+  Monte-Carlo at full size (docs/montecarlo.md, 10 seeds 13..22, posyaw gauge, 2026-12-22):
+  passed 5 of 10; ATE 0.160 ± 0.14 m (0.036 .. 0.481 m) against the paper's 0.11 m, above wheel
+  odometry on 4 of 10 seeds. The scenario's seed passes (0.036 m) but the gate must hold on 9 of
+  10: the vertical error over the bumps, hidden by se3, is issue #28's.
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   waypoints:

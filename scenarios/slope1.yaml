@@ -15,7 +15,13 @@ sensors:
   camera: {width: 640, height: 480, rate_hz: 15}
 estimator:
   baselines: [wheel_odometry, eskf]
+# Monte-Carlo (docs/montecarlo.md, `groundfusion suite scenarios/slope1.yaml --seeds 10 --jobs
+# 2`, full size, 2026-12-22): passed 10 of 10; ATE posyaw 0.047 ± 0.020 m (the 0.64 m bound is
+# the paper's real-data figure; the sim is far kinder (exact calibration, no lens distortion:
+# issue 'Sensor realism'), so the regression bound below gates).
 checks:
+  regression:
+    - {check: accuracy.ate_rmse_m, max: 0.11, source: "docs/montecarlo.md, 10 seeds full size (scenario seed + 0..9), 2026-12-22, mean + 3 std"}
   accuracy: {ate_rmse_max: 0.64}
   baselines: {must_beat: [wheel_odometry]}
 quick:

@@ -17,7 +17,12 @@ faults:
   - {type: suspension, start: 0, end: 30}
 estimator:
   baselines: [wheel_odometry, no_anomaly_detection]
+# Monte-Carlo (docs/montecarlo.md, `groundfusion suite scenarios/static.yaml --seeds 10 --jobs
+# 2`, full size, 2026-12-22): passed 10 of 10; ATE posyaw 0.00408 ± 0.00054 m; suspension recall
+# 1.000 per frame, 10 of 10 events.
 checks:
+  regression:
+    - {check: accuracy.ate_rmse_m, max: 0.0057, source: "docs/montecarlo.md, 10 seeds full size (scenario seed + 0..9), 2026-12-22, mean + 3 std"}
   accuracy: {ate_rmse_max: 0.01}
   # Issue #7: without anomaly handling (no_anomaly_detection: neither the anomaly check nor the
   # ZUPT's turning-wheel rule drops a wheel factor) >= 5x worse, i.e. ATE <= 0.2x the baseline's.

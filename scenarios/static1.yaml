@@ -19,7 +19,12 @@ faults:
   - {type: suspension, start: 0, end: 30}
 estimator:
   baselines: [wheel_odometry, no_zupt]
+# Monte-Carlo (docs/montecarlo.md, `groundfusion suite scenarios/static1.yaml --seeds 10 --jobs
+# 2`, full size, 2026-12-22): passed 10 of 10; ATE posyaw 0.00316 ± 0.00072 m; stationary recall
+# 1.000; init 0.667 s on every seed.
 checks:
+  regression:
+    - {check: accuracy.ate_rmse_m, max: 0.0053, source: "docs/montecarlo.md, 10 seeds full size (scenario seed + 0..9), 2026-12-22, mean + 3 std"}
   accuracy: {ate_rmse_max: 0.01}
   init: {mode: stationary, time_max_s: 1.0}
   baselines: {must_beat: [wheel_odometry]}

@@ -36,7 +36,13 @@ estimator:
   # GNSS fusion (#8) on: anchor filter (estimator/gnss_fusion/anchor_filter.hpp), weights from
   # the receiver's reported std plus 0.3 m / sin(el) of model error, Huber 1.5.
   set: {gnss.enable: true, gnss.pr_sigma_m: 0.3, gnss.huber_pr: 1.5}
+# Monte-Carlo (docs/montecarlo.md, `groundfusion suite scenarios/switch.yaml --seeds 10 --jobs
+# 2`, full size, 2026-12-22): passed 10 of 10; ATE posyaw 0.486 ± 0.26 m; gnss_degraded +0.534 s,
+# gnss_recovered +0.067 s after the truth on every seed (the 2 s / 5 s bounds are issue #8's
+# timing requirement, not a measurement).
 checks:
+  regression:
+    - {check: accuracy.ate_rmse_m, max: 1.27, source: "docs/montecarlo.md, 10 seeds full size (scenario seed + 0..9), 2026-12-22, mean + 3 std"}
   accuracy: {ate_rmse_max: 1.32}
   baselines: {must_beat: [spp_loose]}  # #8: better than a loosely-coupled SPP fusion
   # #8: gnss_degraded within 2 s after entering the hall, gnss_recovered within 5 s after

@@ -138,6 +138,7 @@ Scenario loadScenario(const std::string& path, bool quick, const std::vector<std
   for (const auto& o : overrides) applyOverride(root, o);
   StrictMap top(root, path);
   parseTop(top, s);
+  s.checks.quick_run = quick;
   if (s.sim.route.waypoints.empty() && s.sim.route.commands.empty())
     top.fail(root, "key 'route': expected at least one waypoint or command");
   const Checks& c = s.checks;

@@ -93,11 +93,13 @@ struct VisualRejoinCheck {
 };
 
 /// A regression bound beside a paper bound: the named check's value must stay at or below
-/// `max` (mean + 3 std of a Monte-Carlo run, recorded in `source`).
+/// `max` (mean + 3 std of a Monte-Carlo run, recorded in `source`). It holds for the variant it
+/// was measured on: a quick run's figures are not the full run's.
 struct RegressionBound {
   std::string check;   // a check name, e.g. "accuracy.ate_rmse_m"
   double max = 0;
   std::string source;  // where max was measured (docs/montecarlo.md, date, seeds)
+  std::string variant = "full";  // full | quick
 };
 
 struct Checks {
@@ -107,6 +109,7 @@ struct Checks {
   double grade_from_s = -1;
   double coverage_min = 0.95;
   std::vector<RegressionBound> regression;
+  bool quick_run = false;  // the --quick variant is loaded (selects the regression bounds)
   double gradeFrom() const { return grade_from_s >= 0 ? grade_from_s : init.time_max_s >= 0 ? init.time_max_s : kDefaultGradeFrom; }
   AccuracyCheck accuracy;
   InitCheck init;

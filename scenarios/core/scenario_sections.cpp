@@ -146,6 +146,9 @@ void parseChecks(StrictMap m, Checks& out) {
       r.require("check", b.check);
       r.require("max", b.max);
       r.require("source", b.source);
+      r.get("variant", b.variant);
+      if (b.variant != "full" && b.variant != "quick")
+        r.fail(l[i]["variant"], "key 'checks.regression[" + std::to_string(i) + "].variant': expected full or quick");
       r.finish();
       out.regression.push_back(b);
     }

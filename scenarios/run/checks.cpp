@@ -234,7 +234,8 @@ std::vector<CheckResult> evaluateChecks(const Checks& checks, const nlohmann::js
   }
   gnssChecks(checks.gnss, metrics, baselines, out);
   dynamicFeatureChecks(checks.dynamic_features, metrics, out);
-  for (const auto& b : checks.regression) {  // after the checks they name
+  for (const auto& b : checks.regression) {  // after the checks they name, for this run's variant
+    if ((b.variant == "quick") != checks.quick_run) continue;
     const auto it = std::find_if(out.begin(), out.end(), [&](const CheckResult& c) { return c.name == b.check; });
     if (it == out.end()) {
       out.push_back({b.check + ".regression", nullptr, b.max, false, "no check named '" + b.check + "' in this scenario"});

@@ -102,6 +102,8 @@ TEST(Checks, RegressionBoundFollowsTheNamedCheck) {
   EXPECT_NE(r[1].detail.find("10 seeds"), std::string::npos) << r[1].detail;
   EXPECT_FALSE(r[2].passed);  // names no check of the scenario: said, and fails
   EXPECT_NE(r[2].detail.find("no check named 'accuracy.drift_pct'"), std::string::npos) << r[2].detail;
+  c.quick_run = true;  // a full-size figure does not bound the quick variant
+  EXPECT_EQ(test::ownChecks(c, {{"ate_rmse_m", 0.05}}, nlohmann::json::object()).size(), 1u);
 }
 
 TEST(Metrics, VisualRejoinIsTheFirstSolveWithLandmarksAfterTheLastWindow) {
