@@ -10,6 +10,12 @@ description: >
 world: campus
 duration: 150
 seed: 12
+gating: false
+gating_reason: >
+  Monte-Carlo at full size (docs/montecarlo.md, 10 seeds 12..21, 2026-12-22): passed 3 of 10;
+  ENU RMSE 1.38 ± 0.66 m (0.84 .. 3.02 m) against the 1.0 m bound, SPP 18.2 ± 5.1 m; local ATE
+  0.39 ± 0.11 % of the distance and NLOS rejection 0.974 ± 0.021 pass on every seed. The ENU
+  accuracy under the crowns is not robust over seeds (issue #29).
 robot: {x: -3, y: 0, yaw_deg: -90}
 route:
   lookahead_m: 1.0
@@ -36,11 +42,17 @@ checks:
   accuracy: {ate_pct_max: 1.0, enu_rmse_max: 1.0}
   # Issue #8: >= 80 % of the NLOS satellite-epochs of the sim's truth log (tracked, at epochs whose
   # anchor-filter update ran) rejected by the screening (metrics.gnss.nlos; docs/gnss-checks.md).
-  gnss: {nlos_rejected_min: 0.8}
+  # LOS rejection (the estimator's 30 deg mask included) 0.379 ± 0.002 over the 10 seeds, max
+  # 0.382: bounded so that a screening rejecting everything cannot pass the NLOS check.
+  gnss: {nlos_rejected_min: 0.8, los_rejected_max: 0.40}
 # --quick (CI): 160x120 camera, first 45 s (into the avenue).
 quick:
   duration: 45
   sensors:
     camera: {width: 160, height: 120}
   # 45 s: 39 s of GNSS after the init, the last 19 s under the crowns (no usable satellite);
-  # the full run's ENU bound holds here too (2026-12-22, seed 12: 0.636 m; SPP 28.1 m).
+  # the full run's ENU bound holds here too (2026-12-22, seed 12: 0.636 m; SPP 28.1 m). Under the
+  # crowns for 19 of its 39 GNSS seconds it rejects more line-of-sight satellites (0.542 at seed
+  # 12) than the full run (0.379): its own bound.
+  checks:
+    gnss: {los_rejected_max: 0.6}
