@@ -44,6 +44,8 @@ endforeach()
 # by `groundfusion suite` (its summary shows the result).
 file(GLOB GF_SCENARIO_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
 foreach(f ${GF_SCENARIO_FILES})
+  # gating / ci_variant are read from the file: editing it must re-run the configuration.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${f})
   get_filename_component(sname ${f} NAME_WE)
   file(STRINGS ${f} gating_line REGEX "^gating:[ ]*false")
   if(gating_line)
