@@ -15,12 +15,14 @@ const int kColors[] = {0xd62728, 0x2ca02c, 0xff7f0e, 0x9467bd, 0x8c564b, 0xe377c
 
 std::vector<Eigen::Vector2d> xyOf(const std::vector<StampedPose>& traj) {
   std::vector<Eigen::Vector2d> out;
+  out.reserve(traj.size());
   for (const auto& p : traj) out.emplace_back(p.T.p.x(), p.T.p.y());
   return out;
 }
 
 std::vector<Eigen::Vector2d> errorOverTime(const eval::EvalResult& r) {
   std::vector<Eigen::Vector2d> out;
+  out.reserve(r.est_aligned.size());
   for (std::size_t i = 0; i < r.est_aligned.size(); ++i)
     out.emplace_back(r.est_aligned[i].t, (r.est_aligned[i].T.p - r.gt_matched[i].T.p).norm());
   return out;

@@ -56,7 +56,7 @@ Windows intersect(const Windows& a, const Windows& b) {
 /// labels are there. A label truth without labels is an input error.
 Windows detectionTruth(const std::string& truth, const RunRecord& rec) {
   if (!isLabelTruth(truth)) {
-    const Windows declared = truthWindows(truth, rec.faults, rec.still_windows);
+    Windows declared = truthWindows(truth, rec.faults, rec.still_windows);
     if (!sim::isPhysicalFault(truth) || rec.labels.empty()) return declared;
     return intersect(declared, labelWindows(rec.labels, "wheel_invalid"));
   }

@@ -91,6 +91,7 @@ int runMonteCarlo(const SuiteArgs& a, const std::vector<std::string>& files) {
   });
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::vector<SuiteEntry> flat;
+  flat.reserve(entries.size());
   for (const auto& e : entries) flat.push_back(e.run);
   writeSuiteSummary(a.out, flat, wall_s, a.jobs);
   std::string cmd = "groundfusion suite";
