@@ -12,7 +12,11 @@ duration: 140
 seed: 17
 gating: false
 gating_reason: >
-  new in session 5, seed 17. Quick run (55 s, 160x120): horizontal ENU error growth over 20-50 s 1.19 m vs no_gnss 2.21 m (passes), but local ATE 1.14 % > 1 % (fails). Full run (140 s, 640x480): growth 0.089 m vs 0.281 m and ATE 0.36 %: passes. gnss_degraded at 20.53 s (3 satellites), gnss_recovered at 50.07 s. Session 10 quick: growth 1.126 m vs no_gnss 2.113 m (passes), local ATE 1.079 % > 1 % (fails).
+  2026-12-22, seed 17, posyaw gauge: quick run (55 s, 160x120): horizontal ENU error growth over
+  20-50 s 0.814 m (placed at the window start like no_gnss) vs no_gnss 2.113 m passes, local ATE
+  1.658 % > 1 % fails. Full run (140 s, 640x480): growth 0.258 m vs 0.342 m, local ATE 0.333 %:
+  passes. gnss_degraded at 20.53 s (3 satellites), gnss_recovered at 50.07 s. Not yet measured
+  over seeds.
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   lookahead_m: 1.0
