@@ -11,18 +11,18 @@ duration: 90
 seed: 14
 gating: false
 gating_reason: >
-  FAILS "better than without gating". Quick run (seed 14, 160x120, 45 s, session 7): ATE 0.157 m
+  FAILS "better than without gating". Quick run (seed 14, 160x120, 45 s, 2026-12-15): ATE 0.157 m
   <= 0.63 m; checks.gnss: 21 of 21 epochs with ground-truth speed < 0.3 m/s after the GNSS init
-  gated, 0 of 16 faster epochs gated for speed; session 6: ENU RMSE 1.581 m with the gate vs
+  gated, 0 of 16 faster epochs gated for speed; 2026-12-15: ENU RMSE 1.581 m with the gate vs
   1.413 m for no_lowspeed_gating (the local ATE is the same: the anchor filter never moves the
-  local poses). Full run (seed 14, 640x480, 90 s, session 5): ATE 0.131 m, 48 of 48 slow epochs
+  local poses). Full run (seed 14, 640x480, 90 s, 2026-12-15): ATE 0.131 m, 48 of 48 slow epochs
   gated, 0 of 34 faster ones; ENU RMSE 0.966 m vs 0.883 m without the gate. With simulated
-  multipath (session 7, sensors.gnss.multipath_sigma0_m=0.4) the gate still loses: 2.461 vs
-  1.994 m (docs/gnss-checks.md). Session 8, window-coupled mode (gnss.pose_coupling, where GNSS
+  multipath (2026-12-15, sensors.gnss.multipath_sigma0_m=0.4) the gate still loses: 2.461 vs
+  1.994 m (docs/gnss-checks.md). 2026-12-20, window-coupled mode (gnss.pose_coupling, where GNSS
   moves the local poses), local ATE gate on / off: quick seeds 14/21/22/23 0.152/0.215,
   0.118/0.117, 0.202/0.176, 0.225/0.247 m; full seed 14 0.158/0.126 m. Not reliable either. With
   multipath 0.4 m and the window mode the gate is ahead in 5 of 6 runs but 2 % behind on this
-  seed's quick run (0.259 vs 0.254 m). Session 10: with 20 s stops the anchor filter's ENU still
+  seed's quick run (0.259 vs 0.254 m). 2026-12-21: with 20 s stops the anchor filter's ENU still
   loses (full, white 1.537 vs 1.177 m; multipath 0.4 m 3.092 vs 1.918 m); the gate's win on the
   local ATE with long stops, multipath and the window factors is campus_lowspeed_stops.
 robot: {x: 0, y: 0, yaw_deg: 0}

@@ -29,7 +29,7 @@ ci_variant_reason: >
   0.303 m without the low-speed gate, beats.no_lowspeed_gating fails (se3: 0.266 vs 0.348 m);
   60 s hold one crawl and one stop, too little for the gate's effect to outweigh the vertical
   error (#28). Full run (90 s): 0.159 m vs 0.364 m. CI gates the full run (~60 s).
-# Measured (session 10, scenario seeds 14 / 21 / 22 / 23), local ATE gate on / off:
+# Measured (2026-12-21, scenario seeds 14 / 21 / 22 / 23), local ATE gate on / off:
 # full 0.126/0.243, 0.125/0.143, 0.154/0.217, 0.161/0.139 m; quick 0.266/0.348, 0.142/0.197,
 # 0.148/0.219, 0.221/0.217 m. The gate wins on 3 of 4 seeds; on seed 23 it loses (full 16 %,
 # quick 2 %). The ENU RMSE goes the other way (fewer GNSS epochs): full 4.49/3.66,

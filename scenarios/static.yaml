@@ -26,7 +26,7 @@ checks:
   accuracy: {ate_rmse_max: 0.01}
   # Issue #7: without anomaly handling (no_anomaly_detection: neither the anomaly check nor the
   # ZUPT's turning-wheel rule drops a wheel factor) >= 5x worse, i.e. ATE <= 0.2x the baseline's.
-  # Seed 17, session 7: quick 0.0032 m vs 1.116 m, full 0.0049 m vs 1.912 m (paper: 0.01 vs 2.35).
+  # Seed 17, 2026-12-15: quick 0.0032 m vs 1.116 m, full 0.0049 m vs 1.912 m (paper: 0.01 vs 2.35).
   baselines: {must_beat: [wheel_odometry, no_anomaly_detection], tolerance: -0.8}
   detections:
     - {truth: suspension, event: wheel_anomaly, recall_min: 0.9}

@@ -121,7 +121,7 @@ wheel_anomaly_min_last_m: 0.005
 # Moving-consistency check: mean reprojection residual of a landmark's predicted observations
 # > dynamic_reproj_px (px at focal 600) or 3-D error > dynamic_err3d_m -> dynamic, removed
 use_consistency_check: true
-dynamic_reproj_px: 10.0       # 6 px (session 4) cost the full GNSS runs: campus_opensky ENU 0.38 -> 1.21 m, tree 0.73 -> 1.07 m
+dynamic_reproj_px: 10.0       # 6 px (2026-12-14) cost the full GNSS runs: campus_opensky ENU 0.38 -> 1.21 m, tree 0.73 -> 1.07 m
 # Relative bound: dynamic_median_k x the median residual of the check (the frame's common
 # prediction error), clamped to [dynamic_reproj_min_px, dynamic_reproj_px]; 0 = fixed bound
 dynamic_median_k: 6.0
