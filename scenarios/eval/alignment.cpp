@@ -97,13 +97,16 @@ Sim3 alignPosYaw(const std::vector<Eigen::Vector3d>& est, const std::vector<Eige
   return out;
 }
 
-double secondaryExtent(const std::vector<Eigen::Vector3d>& gt) {
-  if (gt.empty()) return 0.0;
-  const Eigen::Vector3d mu = centroid(gt);
+Eigen::Matrix3d positionCovariance(const std::vector<Eigen::Vector3d>& x) {
+  if (x.empty()) return Eigen::Matrix3d::Zero();
+  const Eigen::Vector3d mu = centroid(x);
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& p : gt) cov += (p - mu) * (p - mu).transpose();
-  cov /= static_cast<double>(gt.size());
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(cov);
+  for (const auto& p : x) cov += (p - mu) * (p - mu).transpose();
+  return cov / static_cast<double>(x.size());
+}
+
+double secondaryExtent(const std::vector<Eigen::Vector3d>& gt) {
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(positionCovariance(gt));
   return std::sqrt(std::max(0.0, svd.singularValues()(1)));
 }
 

@@ -40,6 +40,9 @@ Sim3 umeyama(const std::vector<Eigen::Vector3d>& est, const std::vector<Eigen::V
 /// 4-DoF least squares: yaw about z and a translation, no scale, closed form.
 Sim3 alignPosYaw(const std::vector<Eigen::Vector3d>& est, const std::vector<Eigen::Vector3d>& gt);
 
+/// Covariance of the positions about their centroid, m^2 (zero for none).
+Eigen::Matrix3d positionCovariance(const std::vector<Eigen::Vector3d>& x);
+
 /// Spread of the ground-truth positions along their second principal axis, m (0 for a point
 /// or a straight line: then a position-only alignment leaves a rotation undetermined).
 double secondaryExtent(const std::vector<Eigen::Vector3d>& gt);

@@ -66,12 +66,7 @@ void absoluteErrors(EvalResult& r) {
 /// Spread of the truth about the axis the alignment's rotation is least determined by, m (see
 /// EvalOptions::ill_posed_leverage_deg).
 double leverSpread(const std::vector<Eigen::Vector3d>& gt, AlignMode mode) {
-  Eigen::Vector3d mu = Eigen::Vector3d::Zero();
-  for (const auto& p : gt) mu += p;
-  mu /= static_cast<double>(gt.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const auto& p : gt) cov += (p - mu) * (p - mu).transpose();
-  cov /= static_cast<double>(gt.size());
+  const Eigen::Matrix3d cov = positionCovariance(gt);
   if (mode == AlignMode::POSYAW) return std::sqrt(std::max(0.0, cov(0, 0) + cov(1, 1)));
   const Eigen::Vector3d ev = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvalues();  // ascending
   return std::sqrt(std::max(0.0, ev(0) + ev(1)));
@@ -104,9 +99,10 @@ EvalResult evaluate(const std::vector<StampedPose>& gt, const std::vector<Stampe
   r.matched_length_m = cumulativeDistance(a.gt).back();
   r.matched_duration_s = a.est.back().t - a.est.front().t;
 
-  r.alignment = align(positions(a.est), positions(a.gt), options.align);
+  const std::vector<Eigen::Vector3d> p_gt = positions(a.gt);
+  r.alignment = align(positions(a.est), p_gt, options.align);
   const bool rigid = options.align == AlignMode::SE3 || options.align == AlignMode::POSYAW;
-  if (rigid && secondaryExtent(positions(a.gt)) < options.degenerate_extent_m) {
+  if (rigid && secondaryExtent(p_gt) < options.degenerate_extent_m) {
     std::vector<Pose> pe, pg;
     for (std::size_t i = 0; i < a.est.size(); ++i) {
       pe.push_back(a.est[i].T);
@@ -115,7 +111,7 @@ EvalResult evaluate(const std::vector<StampedPose>& gt, const std::vector<Stampe
     r.alignment = alignFromOrientations(pe, pg, options.align == AlignMode::POSYAW);
     r.rotation_from_orientations = true;
   }
-  const double spread = leverSpread(positions(a.gt), options.align);
+  const double spread = leverSpread(p_gt, options.align);
   r.gt_matched = std::move(a.gt);
   r.est_aligned.reserve(a.est.size());
   for (const auto& e : a.est) r.est_aligned.push_back({e.t, r.alignment.apply(e.T)});

@@ -245,14 +245,11 @@ std::vector<CheckResult> evaluateChecks(const Checks& checks, const nlohmann::js
     out.push_back(upperBound(b.check + ".regression", v, b.max, ""));
     out.back().detail += "(regression bound: " + b.source + ")";
   }
-  {  // always: an estimator that outputs nothing for a span cannot pass on the rest
-    const nlohmann::json cov = at(metrics, {"coverage", "share"});
-    CheckResult r = lowerBound("coverage", cov, checks.coverage_min,
-                               at(metrics, {"coverage", "frames_with_pose"}).dump() + " of " +
-                                   at(metrics, {"coverage", "frames"}).dump() + " camera frames from " +
-                                   at(metrics, {"coverage", "from_s"}).dump() + " s with an estimated pose");
-    out.push_back(r);
-  }
+  // Always: an estimator that outputs nothing for a span cannot pass on the rest.
+  const nlohmann::json cov = at(metrics, {"coverage"});
+  out.push_back(lowerBound("coverage", at(cov, {"share"}), checks.coverage_min,
+                           at(cov, {"frames_with_pose"}).dump() + " of " + at(cov, {"frames"}).dump() +
+                               " camera frames from " + at(cov, {"from_s"}).dump() + " s with an estimated pose"));
   return out;
 }
 

@@ -99,16 +99,21 @@ namespace {
 
 using Windows = std::vector<std::pair<double, double>>;
 
-/// Truth windows of at least min_s, clipped to start at from_s; `too_short` counts the others.
-Windows gradedEvents(const Windows& truth, double min_s, double from_s, int& too_short) {
+/// Truth windows of at least min_s; `too_short` counts the others.
+Windows longEnough(const Windows& truth, double min_s, int& too_short) {
   Windows out;
-  for (const auto& [a, b] : truth) {
-    if (b - a < min_s) {
-      ++too_short;
-      continue;
-    }
-    if (b > from_s) out.emplace_back(std::max(a, from_s), b);
+  for (const auto& w : truth) {
+    if (w.second - w.first >= min_s) out.push_back(w);
+    else ++too_short;
   }
+  return out;
+}
+
+/// The windows' parts from from_s on.
+Windows clippedFrom(const Windows& truth, double from_s) {
+  Windows out;
+  for (const auto& [a, b] : truth)
+    if (b > from_s) out.emplace_back(std::max(a, from_s), b);
   return out;
 }
 
@@ -155,7 +160,7 @@ DetectionResult gradeDetection(const DetectionSpec& spec, const std::vector<doub
                                const std::vector<Event>& events, const std::vector<std::pair<double, double>>& truth_in,
                                const GradingSpan& span) {
   DetectionResult r;
-  const Windows truth = gradedEvents(truth_in, spec.minDuration(), -1e300, r.events_too_short);
+  const Windows truth = longEnough(truth_in, spec.minDuration(), r.events_too_short);
   const auto flag = flaggedFrames(spec.event, frames, events);
   std::vector<bool> graded(frames.size()), is_truth(frames.size());
   double outside_s = 0;
@@ -181,9 +186,7 @@ DetectionResult gradeDetection(const DetectionSpec& spec, const std::vector<doub
   if (r.truth_frames) r.recall = double(r.hits) / r.truth_frames;
   if (r.flagged_frames) r.precision = double(r.hits) / r.flagged_frames;
   if (r.other_frames) r.false_alarm_rate = double(r.false_alarms) / r.other_frames;
-  int ignored = 0;
-  const Windows ev = gradedEvents(truth, 0.0, span.from_s, ignored);
-  gradeEvents(ev, frames, flag, r);
+  gradeEvents(clippedFrom(truth, span.from_s), frames, flag, r);
   for (const double l : r.event_latency_s) {  // worst first-detection latency over the events
     if (l < 0) {
       r.latency_s = -1;

@@ -43,10 +43,11 @@ nlohmann::json accuracyMetrics(const std::vector<StampedPose>& gt, const std::ve
   return m;
 }
 
-nlohmann::json alignmentComparison(const std::vector<StampedPose>& gt, const std::vector<StampedPose>& est) {
+nlohmann::json alignmentComparison(const std::vector<StampedPose>& gt, const std::vector<StampedPose>& est,
+                                   const nlohmann::json& primary, eval::AlignMode primary_mode) {
   nlohmann::json out = nlohmann::json::object();
   for (const eval::AlignMode mode : {eval::AlignMode::POSYAW, eval::AlignMode::SE3}) {
-    const nlohmann::json m = accuracyMetrics(gt, est, mode);
+    const nlohmann::json m = mode == primary_mode ? primary : accuracyMetrics(gt, est, mode);
     nlohmann::json& o = out[eval::toString(mode)];
     for (const char* k : {"ate_rmse_m", "ate_rot_rmse_deg", "drift_pct", "alignment_rotation_leverage_deg",
                           "alignment_ill_posed"})

@@ -24,8 +24,10 @@ nlohmann::json accuracyMetrics(const std::vector<StampedPose>& gt, const std::ve
 
 /// The same trajectory under the 4-DoF (posyaw) and 6-DoF (se3) gauges side by side:
 /// {"posyaw": {ate_rmse_m, ate_rot_rmse_deg, drift_pct, alignment_rotation_leverage_deg,
-/// alignment_ill_posed}, "se3": {...}}.
-nlohmann::json alignmentComparison(const std::vector<StampedPose>& gt, const std::vector<StampedPose>& est);
+/// alignment_ill_posed}, "se3": {...}}. `primary` is accuracyMetrics(gt, est, primary_mode),
+/// already computed: that gauge is taken from it, not evaluated again.
+nlohmann::json alignmentComparison(const std::vector<StampedPose>& gt, const std::vector<StampedPose>& est,
+                                   const nlohmann::json& primary, eval::AlignMode primary_mode);
 
 /// init_mode and init_time_s (first "initialized" event), null when none.
 nlohmann::json initMetrics(const std::vector<Event>& events);

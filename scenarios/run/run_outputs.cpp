@@ -99,7 +99,7 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
   const eval::AlignMode align = eval::parseAlignMode(s.checks.accuracy.align);
   eval::EvalResult est_eval;
   nlohmann::json metrics = accuracyMetrics(rec.truth, rec.estimate, align, &est_eval);
-  metrics["ate_by_alignment"] = alignmentComparison(rec.truth, rec.estimate);
+  metrics["ate_by_alignment"] = alignmentComparison(rec.truth, rec.estimate, metrics, align);
   metrics.update(initMetrics(rec.events));
   if (s.checks.visual_rejoin.enabled())
     metrics["visual_rejoin"] =
@@ -126,7 +126,7 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
     writeTum((dir / ("baseline_" + name + ".tum")).string(), traj);
     eval::EvalResult r;
     baselines[name] = accuracyMetrics(rec.truth, traj, align, &r);
-    baselines[name]["ate_by_alignment"] = alignmentComparison(rec.truth, traj);
+    baselines[name]["ate_by_alignment"] = alignmentComparison(rec.truth, traj, baselines[name], align);
     if (gnss) baselines[name]["enu"] = accuracyMetrics(rec.truth, traj, eval::AlignMode::NONE);
     baseline_evals.emplace_back(name, r);
   }

@@ -129,12 +129,12 @@ void writeValidity(const std::string& dir, const RunValidity& v) {
 /// The dataset's truth files (full rate) after a run with --record.
 void finishRecording(const Scenario& scenario, MeasurementSource& source, sim::DatasetWriter& writer,
                      const std::string& dir, const sim::LabelTimes& label_times,
-                     const std::vector<sim::FaultEvent>& faults) {
+                     const std::vector<sim::FaultEvent>& faults, const RunValidity& validity) {
   if (source.simulator()) writer.writeTruth(source.simulator()->truth());
   else writer.writeTruth(toTruthSamples(source.truth()));
   writer.writeFaults(faults);
   if (source.simulator()) writeSimTruth(dir, *source.simulator(), label_times, true);
-  if (source.simulator()) writeValidity(dir, runValidity(scenario, source));
+  if (source.simulator()) writeValidity(dir, validity);
   if (scenario.sim.gnss.truth_log) writer.writeGnssTruth(*scenario.sim.gnss.truth_log);
   writer.finish();
 }
@@ -239,7 +239,7 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
     for (const auto& [t, T] : est->trajectoryEnu(gnss_setup.origin_ecef)) traj.push_back({toSec(t), T});
     if (!traj.empty()) rec.baselines.emplace_back(name + "_enu", std::move(traj));
   }
-  if (writer) finishRecording(scenario, source, *writer, opts.record_dir, label_times, rec.faults);
+  if (writer) finishRecording(scenario, source, *writer, opts.record_dir, label_times, rec.faults, rec.validity);
   // Cheap truth files in the run folder; labels.csv also grades label-truth detections.
   if (source.simulator() && !sink) writeSimTruth(opts.out_dir, *source.simulator(), label_times, false);
   const std::string labels = source.simulator() ? (fs::path(opts.out_dir) / "labels.csv").string()

@@ -14,6 +14,11 @@ namespace {
 
 std::string xy(const Eigen::Vector2d& p) { return fmt::format("({:.2f}, {:.2f})", p.x(), p.y()); }
 
+/// "fault 0 (carpet_pull, 8-21 s)"
+std::string faultLabel(const sim::FaultEffect& e) {
+  return fmt::format("fault {} ({}, {:g}-{:g} s)", e.fault_index, e.type, e.start_s, e.end_s);
+}
+
 // Why a physical fault may have done nothing, in the terms a scenario author can change.
 std::string hint(const sim::FaultEffect& e, const sim::SimConfig& cfg) {
   const sim::FaultSpec& f = cfg.faults[e.fault_index];
@@ -39,20 +44,16 @@ RunValidity judgeRun(const sim::PhysicsAudit& audit, const sim::SimConfig& cfg) 
   RunValidity v;
   v.measured = true;
   for (const sim::FaultEffect& e : audit.effects) {
-    const std::string what =
-        fmt::format("fault {} ({}, {:g}-{:g} s): body {:.3f} m/s, wheels {:.3f} m/s, wheel symptom in {} of {} "
-                    "10-ms samples",
-                    e.fault_index, e.type, e.start_s, e.end_s, e.body_speed_mean, e.wheel_speed_mean,
-                    e.symptom_samples, e.samples);
-    v.effects.push_back(what);
+    v.effects.push_back(fmt::format("{}: body {:.3f} m/s, wheels {:.3f} m/s, wheel symptom in {} of {} 10-ms samples",
+                                    faultLabel(e), e.body_speed_mean, e.wheel_speed_mean, e.symptom_samples,
+                                    e.samples));
     if (e.samples == 0)
-      v.problems.push_back(fmt::format("fault {} ({}, {:g}-{:g} s) lies outside the run", e.fault_index, e.type,
-                                       e.start_s, e.end_s));
+      v.problems.push_back(faultLabel(e) + " lies outside the run");
     else if (!e.effective())
       v.problems.push_back(fmt::format(
-          "fault {} ({}, {:g}-{:g} s) had no physical effect: body {:.3f} m/s, wheels {:.3f} m/s, no wheel "
-          "slipped, skidded or spun in the air; {}",
-          e.fault_index, e.type, e.start_s, e.end_s, e.body_speed_mean, e.wheel_speed_mean, hint(e, cfg)));
+          "{} had no physical effect: body {:.3f} m/s, wheels {:.3f} m/s, no wheel slipped, skidded or spun in the "
+          "air; {}",
+          faultLabel(e), e.body_speed_mean, e.wheel_speed_mean, hint(e, cfg)));
   }
   for (const sim::UnplannedContact& c : audit.contacts)
     v.problems.push_back(fmt::format(

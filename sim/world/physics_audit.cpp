@@ -43,7 +43,6 @@ bool PhysicsAuditor::insideFault(double t_s) const {
 }
 
 void PhysicsAuditor::step(const mjModel* m, const mjData* d, double t_s, double cmd_v_mps) {
-  last_t_ = t_s;
   const mjtNum* p = d->xpos + 3 * base_;
   const Eigen::Vector2d xy(p[0], p[1]);
   contacts(m, d, t_s, xy);

@@ -65,7 +65,6 @@ class PhysicsAuditor {
   StuckSpan stuck_cur_;
   std::vector<StuckSpan> stuck_;
   std::vector<FaultEffect> effects_;
-  double last_t_ = 0;
 };
 
 }  // namespace gf::sim

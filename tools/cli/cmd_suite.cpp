@@ -44,10 +44,9 @@ std::vector<std::string> scenarioFiles(const std::vector<std::string>& inputs) {
   return files;
 }
 
-/// Exit code of a finished run read back from its results.json (resumed Monte-Carlo runs);
-/// -1 when the folder holds no complete results (results.json is written last).
-int finishedExitCode(const std::string& dir) {
-  const SuiteEntry e = loadSuiteEntry("", dir, 0);
+/// Exit code of a finished run from its results.json (resumed Monte-Carlo runs); -1 when the
+/// folder held no complete results (results.json is written last).
+int finishedExitCode(const SuiteEntry& e) {
   if (!e.results.is_object() || !e.results.contains("checks") || !e.results.contains("passed")) return -1;
   if (e.results.contains("validity") && e.results["validity"]["valid"] == false) return 2;
   return e.results["passed"].get<bool>() ? 0 : 1;
@@ -69,10 +68,10 @@ int runMonteCarlo(const SuiteArgs& a, const std::vector<std::string>& files) {
       if (a.quick) r.args.push_back("--quick");
       for (const auto& x : a.sets) { r.args.push_back("--set"); r.args.push_back(x); }
       fs::create_directories(fs::path(dir).parent_path());
-      entries.push_back({{file, dir, 0, true, nullptr}, seed});
-      const int done = finishedExitCode(dir);
+      entries.push_back({loadSuiteEntry(file, dir, 0), seed});
+      const int done = finishedExitCode(entries.back().run);
       if (done >= 0) {
-        entries.back().run = loadSuiteEntry(file, dir, done);
+        entries.back().run.exit_code = done;
         continue;
       }
       runs.push_back(r);
