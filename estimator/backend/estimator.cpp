@@ -376,8 +376,8 @@ const Frame& Estimator::newest() const {
   return window_.back();
 }
 
-void Estimator::emit(TimeNs t, const std::string& type, nlohmann::json data) {
-  events_.push_back(Event{t, type, std::move(data)});
+void Estimator::emit(TimeNs t, const std::string& type, nlohmann::json detail) {
+  events_.emplace_back(t, type, std::move(detail));
 }
 
 }  // namespace gf

@@ -145,7 +145,11 @@ class Estimator {
   void mergeIntoNext(std::size_t k);
   void recordFinal(const Frame& f);
   Pose bodyPose(const Frame& f) const;
-  void emit(TimeNs t, const std::string& type, nlohmann::json data);
+  void emit(TimeNs t, const std::string& type, nlohmann::json detail);
+  template <class P>
+  void emitTyped(TimeNs t, P payload, nlohmann::json detail = nlohmann::json::object()) {
+    events_.push_back(Event::of(t, std::move(payload), std::move(detail)));
+  }
   // estimator_fallback.cpp: camera / IMU outages, dead reckoning
   void noteFrameFed(TimeNs t);
   void setImuLost(bool lost, TimeNs t);

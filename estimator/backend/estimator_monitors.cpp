@@ -283,9 +283,8 @@ bool Estimator::tryWheelDynamic() {
   }
   alignWorld();
   initialized_ = true;
-  emit(window_.back().t_ns, "initialized",
-       {{"mode", "wheel_dynamic"}, {"time_s", toSec(window_.back().t_ns - init_start_ns_)},
-        {"reason", aggressive ? "aggressive_motion" : few ? "few_features" : dark ? "dark_images"
+  emitTyped(window_.back().t_ns, ev::Initialized{"wheel_dynamic", toSec(window_.back().t_ns - init_start_ns_)},
+       {{"reason", aggressive ? "aggressive_motion" : few ? "few_features" : dark ? "dark_images"
                    : unstable ? "unstable_tracks" : "visual_timeout"},
         {"mean_usable_features", feats}, {"track_survival", survival},
         {"stable_usable", meanUsable(3)},  // the same, landmarks tracked over >= 3 window frames

@@ -90,9 +90,8 @@ bool Estimator::tryStationary(bool* still, bool* camera_still) {
   }
   alignWorld();
   initialized_ = true;
-  emit(window_.back().t_ns, "initialized",
-       {{"mode", "stationary"}, {"time_s", toSec(window_.back().t_ns - init_start_ns_)},
-        {"acc_std", s.acc_std}, {"gyr_std", s.gyr_std}, {"wheel_mps", s.wheel_speed}, {"parallax_px", par}});
+  emitTyped(window_.back().t_ns, ev::Initialized{"stationary", toSec(window_.back().t_ns - init_start_ns_)},
+       {{"acc_std", s.acc_std}, {"gyr_std", s.gyr_std}, {"wheel_mps", s.wheel_speed}, {"parallax_px", par}});
   return true;
 }
 
@@ -112,9 +111,8 @@ bool Estimator::tryVisual() {
   }
   alignWorld();
   initialized_ = true;
-  emit(window_.back().t_ns, "initialized",
-       {{"mode", "visual"}, {"time_s", toSec(window_.back().t_ns - init_start_ns_)},
-        {"gravity_raw", r.gravity_norm_raw}, {"track_survival", windowSurvival()},
+  emitTyped(window_.back().t_ns, ev::Initialized{"visual", toSec(window_.back().t_ns - init_start_ns_)},
+       {{"gravity_raw", r.gravity_norm_raw}, {"track_survival", windowSurvival()},
         {"mean_usable_features", meanUsable(1)}, {"stable_usable", meanUsable(3)}});
   return true;
 }
@@ -166,9 +164,8 @@ double Estimator::optimize() {
     gnss_->afterSolve(window_);
     for (auto& e : gnss_->drainEvents()) events_.push_back(std::move(e));
   }
-  emit(window_.back().t_ns, "solver",
-       {{"iterations", s.iterations}, {"ms", s.ms}, {"cost", s.final_cost},
-        {"initial_cost", s.initial_cost}, {"landmarks", last_landmarks_.size()}});
+  emitTyped(window_.back().t_ns, ev::Solver{s.iterations, s.ms, s.final_cost, s.initial_cost,
+                                            static_cast<int>(last_landmarks_.size())});
   // Re-linearise preintegrations whose bias moved far from the linearisation point.
   for (std::size_t k = 1; k < window_.size(); ++k) {
     Frame& i = window_[k - 1];
@@ -231,7 +228,7 @@ std::string Estimator::detectInconsistency() {
 }
 
 void Estimator::reset(const std::string& reason) {
-  emit(window_.back().t_ns, "reset", {{"reason", reason}});
+  emitTyped(window_.back().t_ns, ev::Reset{reason});
   // Keep what the frames looked like before the failing solve (their online estimates).
   for (auto it = online_.rbegin(); it != online_.rend() && it->first >= window_.front().t_ns; ++it)
     final_[it->first] = it->second;

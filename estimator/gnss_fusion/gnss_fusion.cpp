@@ -89,19 +89,19 @@ void GnssFusion::screenEpoch(Buffered& b, const Window& w, std::size_t i, double
     if (s.usable()) res[clockGroup(s.sys)].push_back(s.residual_m);
     ++counts[rejectName(s.reject)];
     if (!s.usable())
-      emit(b.raw.t_ns, "gnss_satellite_rejected",
-           {{"sys", systemLetter(s.sys)}, {"prn", s.prn}, {"reason", rejectName(s.reject)},
-            {"el_deg", s.el_rad * 180 / M_PI}, {"residual_m", s.residual_m}});
+      emitTyped(b.raw.t_ns, ev::GnssSatelliteRejected{systemLetter(s.sys), s.prn, rejectName(s.reject),
+                                                      s.el_rad * 180 / M_PI, s.residual_m});
   }
   for (auto& [g, v] : res) b.clock_seed[g] = medianOf(std::move(v));
   const int usable = b.prepared.usable();
   degraded_.addEpoch(b.raw.t_ns, b.prepared.acquiring(), usable);
   // pr_used: the pseudoranges that go into the window's factors (addFactors adds every usable
   // satellite of an initialized, ungated epoch).
-  emit(b.raw.t_ns, "gnss_epoch",
-       {{"n_obs", b.raw.obs.size()}, {"n_used", usable}, {"rejected", counts},
-        {"gated", !initialized_ ? "not_initialized" : (gated ? "lowspeed" : "none")},
-        {"pr_used", initialized_ && !gated ? usable : 0}});
+  emitTyped(b.raw.t_ns,
+            ev::GnssEpoch{static_cast<int>(b.raw.obs.size()), usable,
+                          !initialized_ ? "not_initialized" : (gated ? "lowspeed" : "none"),
+                          initialized_ && !gated ? usable : 0},
+            {{"rejected", counts}});
 }
 
 GnssFusion::FrameClock& GnssFusion::clockOf(const Frame& f) { return clocks_[f.id]; }
@@ -226,8 +226,8 @@ std::vector<Event> GnssFusion::drainEvents() {
   return out;
 }
 
-void GnssFusion::emit(TimeNs t, const std::string& type, nlohmann::json data) {
-  events_.push_back(Event{t, type, std::move(data)});
+void GnssFusion::emit(TimeNs t, const std::string& type, nlohmann::json detail) {
+  events_.emplace_back(t, type, std::move(detail));
 }
 
 }  // namespace gf

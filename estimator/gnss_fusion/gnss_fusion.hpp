@@ -119,7 +119,11 @@ class GnssFusion {
   // gnss_fusion_state.cpp
   void tryGlobalInit(const Window& w);
   void trackDegraded(TimeNs t_newest);
-  void emit(TimeNs t, const std::string& type, nlohmann::json data);
+  void emit(TimeNs t, const std::string& type, nlohmann::json detail);
+  template <class P>
+  void emitTyped(TimeNs t, P payload, nlohmann::json detail = nlohmann::json::object()) {
+    events_.push_back(Event::of(t, std::move(payload), std::move(detail)));
+  }
 
   GnssFusionOptions opt_;
   Eigen::Vector3d lever_i_;

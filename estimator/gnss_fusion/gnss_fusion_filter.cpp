@@ -116,22 +116,19 @@ void GnssFusion::emitEpoch(const Buffered& b, const char* gated, double speed, c
     if (s.reject == Reject::NoEphemeris) continue;
     ++counts[rejectName(s.reject)];
     if (!s.usable())
-      emit(b.raw.t_ns, "gnss_satellite_rejected",
-           {{"sys", systemLetter(s.sys)}, {"prn", s.prn}, {"reason", rejectName(s.reject)},
-            {"el_deg", s.el_rad * 180 / M_PI}, {"residual_m", s.residual_m}});
+      emitTyped(b.raw.t_ns, ev::GnssSatelliteRejected{systemLetter(s.sys), s.prn, rejectName(s.reject),
+                                                      s.el_rad * 180 / M_PI, s.residual_m});
   }
   const int usable = b.prepared.usable();
   degraded_.addEpoch(b.raw.t_ns, b.prepared.acquiring(), usable);
-  nlohmann::json j = {{"n_obs", b.raw.obs.size()}, {"n_used", usable}, {"rejected", counts},
-                      {"gated", gated}, {"speed_mps", speed}};
+  nlohmann::json j = {{"rejected", counts}, {"speed_mps", speed}};
   if (up) {
     const Eigen::Vector4d sg = filter_.sigmas();
-    j["pr_used"] = up->pr_used;
     j["dopp_used"] = up->dopp_used;
     j["sigma_enu_m"] = {sg(0), sg(1), sg(2)};
     j["sigma_yaw_rad"] = sg(3);
   }
-  emit(b.raw.t_ns, "gnss_epoch", j);
+  emitTyped(b.raw.t_ns, ev::GnssEpoch{static_cast<int>(b.raw.obs.size()), usable, gated, up ? up->pr_used : 0}, j);
 }
 
 }  // namespace gf

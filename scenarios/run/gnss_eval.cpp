@@ -13,18 +13,12 @@ namespace {
 
 nlohmann::json share(int num, int den) { return den > 0 ? nlohmann::json(double(num) / den) : nlohmann::json(); }
 
-std::string gatedOf(const Event& e) {
-  const auto it = e.data.find("gated");
-  return it != e.data.end() && it->is_string() ? it->get<std::string>() : std::string("unknown");
-}
-
 struct LowSpeedCounts {
   int epochs_total = 0;        // gnss_epoch events
   int no_truth = 0;            // outside the truth's span
   int before_init_slow = 0;    // slow epochs before the fusion ran (reported, not graded)
   int slow = 0, slow_gated = 0, slow_used = 0;  // fusion running, truth speed below the bound
   int fast = 0, fast_gated = 0;
-  int no_pr_used = 0;          // graded epochs whose event does not say how many were used
 };
 
 }  // namespace
@@ -56,7 +50,8 @@ nlohmann::json lowSpeedGatingMetrics(const std::vector<Event>& events, const std
                                      double lowspeed_mps) {
   LowSpeedCounts c;
   for (const auto& e : events) {
-    if (e.type != "gnss_epoch") continue;
+    const auto* ep = e.as<ev::GnssEpoch>();
+    if (!ep) continue;
     ++c.epochs_total;
     const double v = truthHorizontalSpeed(truth, toSec(e.t_ns));
     if (v < 0) {
@@ -64,18 +59,14 @@ nlohmann::json lowSpeedGatingMetrics(const std::vector<Event>& events, const std
       continue;
     }
     const bool slow = v < lowspeed_mps;
-    const std::string gated = gatedOf(e);
+    const std::string& gated = ep->gated;
     if (gated == "not_initialized") {
       c.before_init_slow += slow;
       continue;
     }
     const bool speed_gated = gated == "lowspeed";
-    const auto pr = e.data.find("pr_used");
-    if (pr == e.data.end() || !pr->is_number()) {
-      ++c.no_pr_used;  // "gated" would rest on the estimator's label alone: not graded
-      continue;
-    }
-    const bool none_used = pr->get<int>() == 0;
+    // Gated means no pseudorange went in, not merely the estimator's label saying so.
+    const bool none_used = ep->pr_used == 0;
     if (slow) {
       ++c.slow;
       c.slow_gated += speed_gated && none_used;
@@ -85,16 +76,13 @@ nlohmann::json lowSpeedGatingMetrics(const std::vector<Event>& events, const std
       c.fast_gated += speed_gated;
     }
   }
-  // An epoch without pr_used makes both shares unmeasurable rather than graded on the label.
-  const bool measurable = c.no_pr_used == 0;
-  return {{"lowspeed_gated_share", measurable ? share(c.slow_gated, c.slow) : nlohmann::json()},
-          {"fast_gated_share", measurable ? share(c.fast_gated, c.fast) : nlohmann::json()},
+  return {{"lowspeed_gated_share", share(c.slow_gated, c.slow)},
+          {"fast_gated_share", share(c.fast_gated, c.fast)},
           {"lowspeed", {{"truth_speed_max_mps", lowspeed_mps}, {"epochs_total", c.epochs_total},
                         {"epochs_without_truth", c.no_truth}, {"slow_epochs_before_init", c.before_init_slow},
                         {"slow_epochs", c.slow}, {"slow_gated", c.slow_gated},
                         {"slow_with_pseudoranges_used", c.slow_used},
-                        {"fast_epochs", c.fast}, {"fast_gated", c.fast_gated},
-                        {"epochs_without_pr_used", c.no_pr_used}}}};
+                        {"fast_epochs", c.fast}, {"fast_gated", c.fast_gated}}}};
 }
 
 nlohmann::json nlosRejectionMetrics(const std::vector<Event>& events, const sim::GnssTruthLog* log) {
@@ -106,10 +94,8 @@ nlohmann::json nlosRejectionMetrics(const std::vector<Event>& events, const sim:
   std::map<TimeNs, std::string> gated;
   std::map<std::tuple<TimeNs, std::string, int>, std::string> rejected;  // (t, sys, prn) -> reason
   for (const auto& e : events) {
-    if (e.type == "gnss_epoch") gated[e.t_ns] = gatedOf(e);
-    if (e.type == "gnss_satellite_rejected")
-      rejected[{e.t_ns, e.data.value("sys", std::string()), e.data.value("prn", -1)}] =
-          e.data.value("reason", std::string("unknown"));
+    if (const auto* ep = e.as<ev::GnssEpoch>()) gated[e.t_ns] = ep->gated;
+    if (const auto* r = e.as<ev::GnssSatelliteRejected>()) rejected[{e.t_ns, r->sys, r->prn}] = r->reason;
   }
   int nlos = 0, nlos_rej = 0, los = 0, los_rej = 0, graded = 0;
   std::map<std::string, int> by_reason, skipped;

@@ -58,8 +58,7 @@ nlohmann::json alignmentComparison(const std::vector<StampedPose>& gt, const std
 
 nlohmann::json initMetrics(const std::vector<Event>& events) {
   for (const auto& e : events)
-    if (e.type == "initialized")
-      return {{"init_mode", e.data.value("mode", std::string("unknown"))}, {"init_time_s", toSec(e.t_ns)}};
+    if (const auto* init = e.as<ev::Initialized>()) return {{"init_mode", init->mode}, {"init_time_s", toSec(e.t_ns)}};
   return {{"init_mode", nullptr}, {"init_time_s", nullptr}};
 }
 
@@ -74,8 +73,8 @@ nlohmann::json visualRejoinMetrics(const std::vector<Event>& events,
   for (const auto& w : windows) end = std::max(end, w.second);
   m["fault_end_s"] = end;
   for (const auto& e : events) {
-    if (e.type != "solver" || toSec(e.t_ns) < end - 1e-6) continue;
-    if (e.data.value("landmarks", 0) <= 0) continue;
+    const auto* solve = e.as<ev::Solver>();
+    if (!solve || toSec(e.t_ns) < end - 1e-6 || solve->landmarks <= 0) continue;
     m["first_visual_solve_s"] = toSec(e.t_ns);
     m["delay_s"] = std::max(0.0, toSec(e.t_ns) - end);
     return m;

@@ -96,7 +96,7 @@ std::vector<sim::TruthSample> toTruthSamples(const std::vector<StampedPose>& tru
 std::vector<std::string> gradedEvents(const Scenario& s) {
   std::vector<std::string> out;
   for (const auto& d : s.checks.detections) out.push_back(d.event);
-  if (s.checks.visual_rejoin.enabled()) out.emplace_back("solver");
+  if (s.checks.visual_rejoin.enabled()) out.emplace_back(ev::Solver::kType);
   return out;
 }
 

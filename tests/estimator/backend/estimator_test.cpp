@@ -26,7 +26,7 @@ TEST(Estimator, VisualInitAndAccurateTrajectory) {
   ASSERT_TRUE(est.initialized());
   auto it = std::find_if(ev.begin(), ev.end(), [](const Event& e) { return e.type == "initialized"; });
   ASSERT_NE(it, ev.end());
-  EXPECT_EQ(it->data["mode"], "visual");
+  EXPECT_EQ(it->as<ev::Initialized>()->mode, "visual");
   EXPECT_EQ(countEvents(ev, "reset"), 0);
   const double e = test::ate(scene, est.trajectory());
   std::printf("ATE visual-init run: %.4f m over %zu poses\n", e, est.trajectory().size());
@@ -54,7 +54,7 @@ TEST(Estimator, StationaryInitGravity) {
   scene.run(est, [&](double t) {
     for (const Event& e : est.drainEvents()) {
       if (e.type != "initialized" || checked) continue;
-      EXPECT_EQ(e.data["mode"], "stationary");
+      EXPECT_EQ(e.as<ev::Initialized>()->mode, "stationary");
       EXPECT_LT(toSec(e.t_ns), 1.5);
       const Eigen::Vector3d z_est = est.newest().T_w_i().q.conjugate() * Eigen::Vector3d::UnitZ();
       const Eigen::Vector3d z_gt = scene.T_w_i(t).q.conjugate() * Eigen::Vector3d::UnitZ();
@@ -143,7 +143,7 @@ TEST(Estimator, ResetWhenFeaturesVanishWithoutWheel) {
   scene.run(est, [&](double) { auto e = est.drainEvents(); ev.insert(ev.end(), e.begin(), e.end()); });
   auto it = std::find_if(ev.begin(), ev.end(), [](const Event& e) { return e.type == "reset"; });
   ASSERT_NE(it, ev.end());
-  EXPECT_EQ(it->data["reason"], "few_features");
+  EXPECT_EQ(it->as<ev::Reset>()->reason, "few_features");
   EXPECT_GE(toSec(it->t_ns), 3.0);
   EXPECT_GE(countEvents(ev, "initialized"), 2);  // re-initialised after the blackout
   EXPECT_TRUE(est.initialized());

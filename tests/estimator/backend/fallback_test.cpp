@@ -118,8 +118,8 @@ TEST(EstimatorOutage, ShortCameraGapKeepsPosesAndRejoins) {
 
 // The "reason" of the run's first reset event ("" when there is none).
 std::string firstResetReason(const RunResult& r) {
-  const auto it = std::find_if(r.events.begin(), r.events.end(), [](const Event& e) { return e.type == "reset"; });
-  return it == r.events.end() ? std::string() : it->data.value("reason", std::string());
+  const auto it = std::find_if(r.events.begin(), r.events.end(), [](const Event& e) { return e.as<ev::Reset>(); });
+  return it == r.events.end() ? std::string() : it->as<ev::Reset>()->reason;
 }
 
 TEST(EstimatorOutage, LongCameraGapResetsAndReinitializes) {

@@ -72,7 +72,7 @@ class GnssFusionWindowMode : public ElkoDriveTest {
   }
   static std::string gatedAt(const std::vector<Event>& ev, double t) {
     for (const Event& e : ev)
-      if (e.type == "gnss_epoch" && std::abs(toSec(e.t_ns) - t) < 1e-6) return e.data.value("gated", "");
+      if (e.as<ev::GnssEpoch>() && std::abs(toSec(e.t_ns) - t) < 1e-6) return e.as<ev::GnssEpoch>()->gated;
     return "";
   }
 

@@ -21,9 +21,9 @@ TEST(VisualInit, MovingStartGivesGravityVelocityAndBias) {
     for (const Event& e : est.drainEvents()) {
       if (e.type != "initialized" || checked) continue;
       checked = true;
-      EXPECT_EQ(e.data["mode"], "visual");
-      EXPECT_LT(e.data["time_s"].get<double>(), 1.0);
-      EXPECT_NEAR(e.data["gravity_raw"].get<double>(), 9.81, 0.3);
+      EXPECT_EQ(e.as<ev::Initialized>()->mode, "visual");
+      EXPECT_LT(e.as<ev::Initialized>()->time_s, 1.0);
+      EXPECT_NEAR(e.detail["gravity_raw"].get<double>(), 9.81, 0.3);
       const Frame& f = est.newest();
       const Pose T_gt = scene.T_w_i(t);
       const Eigen::Vector3d z_est = f.T_w_i().q.conjugate() * Eigen::Vector3d::UnitZ();

@@ -71,7 +71,7 @@ TEST(CornerCases, ZuptStartsAndEndsAroundAParkedInterval) {
   ASSERT_GE(ends.size(), 1u);
   const double drift = (positionAt(r.online, 8.8) - positionAt(r.online, 5.4)).norm();
   std::printf("ZUPT: %zu start(s), first at %.3f s (G %.2f); end at %.3f s; parked drift %.5f m; ATE %.4f m\n",
-              starts.size(), toSec(starts[0].t_ns), starts[0].data["glrt"].get<double>(),
+              starts.size(), toSec(starts[0].t_ns), starts[0].detail["glrt"].get<double>(),
               toSec(ends.back().t_ns), drift, r.ate);
   EXPECT_EQ(starts.size(), 1u);  // no flicker, no false stationary while driving
   EXPECT_GE(toSec(starts[0].t_ns), 4.9);
@@ -115,7 +115,7 @@ TEST(CornerCases, WheelAnomalyFlagsSlipIntervals) {
   for (const Event& e : ofType(on.events, "wheel_anomaly")) {
     const double t = toSec(e.t_ns);
     (t >= 4.0 && t <= 5.1 ? in : out)++;
-    EXPECT_GT(e.data["value"].get<double>(), e.data["threshold"].get<double>());
+    EXPECT_GT(e.detail["value"].get<double>(), e.detail["threshold"].get<double>());
   }
   std::printf("wheel anomaly: %d flagged in the 15 slip intervals, %d outside; ATE %.4f m (off: %.4f m)\n",
               in, out, on.ate, off.ate);
@@ -135,9 +135,9 @@ TEST(CornerCases, WheelDynamicInitInDarkness) {
   const auto init = ofType(r.events, "initialized");
   ASSERT_FALSE(init.empty());
   std::printf("wheel-dynamic init at %.3f s (tilt %.3f deg, |g| %.3f); ATE %.4f m over %zu poses\n",
-              toSec(init[0].t_ns), init[0].data.value("tilt_deg", -1.0),
-              init[0].data.value("gravity_norm", -1.0), r.ate, r.traj.size());
-  EXPECT_EQ(init[0].data["mode"], "wheel_dynamic");
+              toSec(init[0].t_ns), init[0].detail.value("tilt_deg", -1.0),
+              init[0].detail.value("gravity_norm", -1.0), r.ate, r.traj.size());
+  EXPECT_EQ(init[0].as<ev::Initialized>()->mode, "wheel_dynamic");
   EXPECT_LT(toSec(init[0].t_ns), 1.0);
   EXPECT_TRUE(ofType(r.events, "reset").empty());
   EXPECT_LT(r.ate, 0.1);
@@ -162,7 +162,7 @@ TEST(CornerCases, KeepsPosesThroughABlackoutWithWheel) {
 
 int sumField(const std::vector<Event>& ev, const char* field) {
   int n = 0;
-  for (const Event& e : ofType(ev, "features")) n += e.data[field].get<int>();
+  for (const Event& e : ofType(ev, "features")) n += e.detail[field].get<int>();
   return n;
 }
 
@@ -189,7 +189,7 @@ TEST(CornerCases, ConsistencyCheckRejectsMovingFeatures) {
   const auto f = ofType(on.events, "features");
   ASSERT_FALSE(f.empty());
   for (const char* k : {"tracked", "rejected_flowback", "rejected_ransac", "rejected_dynamic"})
-    EXPECT_TRUE(f.back().data.contains(k)) << k;
+    EXPECT_TRUE(f.back().detail.contains(k)) << k;
 }
 
 TEST(CornerCases, VerdictsSayWhichLandmarksEnteredTheSolve) {
@@ -227,9 +227,9 @@ TEST(CornerCases, NoiseTracksGiveWheelDynamicInitAndNoLandmarks) {
   ASSERT_TRUE(r.initialized);
   const auto init = ofType(r.events, "initialized");
   ASSERT_FALSE(init.empty());
-  EXPECT_EQ(init[0].data["mode"], "wheel_dynamic");
-  EXPECT_EQ(init[0].data["reason"], "unstable_tracks");
-  EXPECT_NEAR(init[0].data["track_survival"].get<double>(), 0.5, 1e-9);
+  EXPECT_EQ(init[0].as<ev::Initialized>()->mode, "wheel_dynamic");
+  EXPECT_EQ(init[0].detail["reason"], "unstable_tracks");
+  EXPECT_NEAR(init[0].detail["track_survival"].get<double>(), 0.5, 1e-9);
   const auto start = ofType(r.events, "visual_unreliable_start"), end = ofType(r.events, "visual_unreliable_end");
   ASSERT_EQ(start.size(), 1u);
   ASSERT_EQ(end.size(), 1u);
@@ -239,7 +239,7 @@ TEST(CornerCases, NoiseTracksGiveWheelDynamicInitAndNoLandmarks) {
   for (const Event& e : ofType(r.events, "solver")) {  // no landmark while unreliable
     const double t = toSec(e.t_ns);
     if (t > toSec(start[0].t_ns) && t < toSec(end[0].t_ns)) {
-      EXPECT_EQ(e.data["landmarks"], 0) << t;
+      EXPECT_EQ(e.as<ev::Solver>()->landmarks, 0) << t;
     }
   }
   EstimatorOptions o_off = testOptions();
@@ -248,9 +248,9 @@ TEST(CornerCases, NoiseTracksGiveWheelDynamicInitAndNoLandmarks) {
   const auto init_off = ofType(off.events, "initialized");
   ASSERT_FALSE(init_off.empty());
   std::printf("noise tracks 0-5 s: ATE %.4f m with the survival test (init %s), %.4f m without (init %s)\n",
-              r.ate, init[0].data["mode"].get<std::string>().c_str(), off.ate,
-              init_off[0].data["mode"].get<std::string>().c_str());
-  EXPECT_EQ(init_off[0].data["mode"], "visual");
+              r.ate, init[0].as<ev::Initialized>()->mode.c_str(), off.ate,
+              init_off[0].as<ev::Initialized>()->mode.c_str());
+  EXPECT_EQ(init_off[0].as<ev::Initialized>()->mode, "visual");
   EXPECT_LT(r.ate, off.ate);
 }
 
@@ -261,7 +261,7 @@ TEST(CornerCases, CleanTracksAreNeverUnreliable) {
   EXPECT_TRUE(ofType(r.events, "visual_unreliable_start").empty());
   const auto init = ofType(r.events, "initialized");
   ASSERT_FALSE(init.empty());
-  EXPECT_EQ(init[0].data["mode"], "visual");
+  EXPECT_EQ(init[0].as<ev::Initialized>()->mode, "visual");
 }
 
 }  // namespace

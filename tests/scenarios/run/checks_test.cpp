@@ -107,10 +107,10 @@ TEST(Checks, RegressionBoundFollowsTheNamedCheck) {
 }
 
 TEST(Metrics, VisualRejoinIsTheFirstSolveWithLandmarksAfterTheLastWindow) {
-  const std::vector<Event> ev{{toNs(1.0), "solver", {{"landmarks", 30}}},   // before: ignored
-                              {toNs(8.0), "solver", {{"landmarks", 0}}},    // still blind
-                              {toNs(8.133), "solver", {{"landmarks", 12}}},
-                              {toNs(9.0), "solver", {{"landmarks", 40}}}};
+  const auto solve = [](double t, int landmarks) { return Event::of(toNs(t), ev::Solver{3, 1.0, 1.0, 2.0, landmarks}); };
+  const std::vector<Event> ev{solve(1.0, 30),  // before: ignored
+                              solve(8.0, 0),   // still blind
+                              solve(8.133, 12), solve(9.0, 40)};
   const auto m = visualRejoinMetrics(ev, {{0.0, 3.0}, {5.0, 8.0}});
   EXPECT_DOUBLE_EQ(m["fault_end_s"].get<double>(), 8.0);
   EXPECT_NEAR(m["delay_s"].get<double>(), 0.133, 1e-9);
@@ -138,8 +138,8 @@ TEST(Metrics, PercentileInterpolates) {
 }
 
 TEST(Metrics, InitFromFirstInitializedEvent) {
-  std::vector<Event> ev{{toNs(0.5), "keyframe", {}}, {toNs(1.25), "initialized", {{"mode", "visual"}}},
-                        {toNs(9.0), "initialized", {{"mode", "stationary"}}}};
+  std::vector<Event> ev{{toNs(0.5), "keyframe"}, Event::of(toNs(1.25), ev::Initialized{"visual", 1.25}),
+                        Event::of(toNs(9.0), ev::Initialized{"stationary", 0.5})};
   const auto m = initMetrics(ev);
   EXPECT_EQ(m["init_mode"], "visual");
   EXPECT_DOUBLE_EQ(m["init_time_s"].get<double>(), 1.25);

@@ -23,7 +23,7 @@ std::vector<StampedPose> lineTruth(double T, double (*speed)(double)) {
 double stopGo(double t) { return (t >= 4.0 && t < 8.0) ? 0.1 : 1.0; }  // slow in [4, 8) s
 
 Event epoch(double t, const std::string& gated, int pr_used) {
-  return Event{toNs(t), "gnss_epoch", {{"gated", gated}, {"pr_used", pr_used}}};
+  return Event::of(toNs(t), ev::GnssEpoch{8, pr_used, gated, pr_used});
 }
 
 TEST(GnssEval, TruthSpeedIsCentralDifference) {
@@ -41,7 +41,7 @@ TEST(GnssEval, LowSpeedShareCountsOnlyRunningEpochs) {
   std::vector<Event> ev{epoch(1, "not_initialized", 0), epoch(3, "none", 6),
                         epoch(5, "lowspeed", 0), epoch(6, "lowspeed", 0), epoch(7, "none", 5),  // slow, one used
                         epoch(9, "lowspeed", 0),                                                 // fast, gated
-                        Event{toNs(5.5), "gnss_satellite_rejected", {}}};
+                        Event::of(toNs(5.5), ev::GnssSatelliteRejected{"G", 3, "elevation", 5.0, 0.0})};
   const auto m = lowSpeedGatingMetrics(ev, truth, 0.3);
   EXPECT_NEAR(m["lowspeed_gated_share"].get<double>(), 2.0 / 3.0, 1e-12);
   EXPECT_NEAR(m["fast_gated_share"].get<double>(), 0.5, 1e-12);
@@ -68,7 +68,7 @@ sim::GnssSatTruth sat(int prn, sim::SignalPath path, bool tracked = true) {
 }
 
 Event rejected(double t, const std::string& sys, int prn, const std::string& reason) {
-  return Event{toNs(t), "gnss_satellite_rejected", {{"sys", sys}, {"prn", prn}, {"reason", reason}}};
+  return Event::of(toNs(t), ev::GnssSatelliteRejected{sys, prn, reason, 30.0, 0.0});
 }
 
 TEST(GnssEval, NlosShareFromTruthAndRejections) {

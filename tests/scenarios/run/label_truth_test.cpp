@@ -16,12 +16,7 @@ std::string writeLabelsFile(const std::string& name, const std::string& body) {
   return path;
 }
 
-Event pointEvent(const std::string& type, double t) {
-  Event e;
-  e.type = type;
-  e.t_ns = toNs(t);
-  return e;
-}
+Event pointEvent(const std::string& type, double t) { return Event{toNs(t), type}; }
 
 TEST(LabelTruth, ReadsCameraRowsOnly) {
   const auto path = writeLabelsFile("labels_rows.csv",

@@ -106,22 +106,22 @@ TEST(EventLog, WritesEveryEventKeepsTheGradedOnes) {
   fs::remove(path);
   {
     EventLog interrupted(path, {});
-    interrupted.add({1, "solver", {{"ms", 1.0}}});
+    interrupted.add({1, "keyframe", {{"is_keyframe", true}}});
   }
   EXPECT_FALSE(fs::exists(path));  // destroyed without commit: nothing published
   EventLog log(path, {"keyframe"});
   for (int i = 0; i < 100; ++i) {
-    log.add({TimeNs(i) * 66'000'000, "solver", {{"ms", 1.0 * i}}});
+    log.add(Event::of(TimeNs(i) * 66'000'000, ev::Solver{2, 1.0 * i, 1.0, 2.0, i}));
     log.add({TimeNs(i) * 66'000'000, "keyframe", {{"is_keyframe", i % 2 == 0}}});
     log.add({TimeNs(i) * 66'000'000, "features", {{"tracked", i}}});
   }
-  log.add({7'000'000'000, "initialized", {{"mode", "visual"}}});
+  log.add(Event::of(7'000'000'000, ev::Initialized{"visual", 0.9}));
   log.add({8'000'000'000, "wheel_anomaly", {{"diff_m", 0.03}}});
   log.commit();
   EXPECT_EQ(log.count(), 302u);
   ASSERT_EQ(log.kept().size(), 102u);  // keyframe (graded) + initialized + wheel_anomaly
   EXPECT_EQ(log.kept()[0].type, "keyframe");
-  EXPECT_EQ(log.kept()[100].data["mode"], "visual");
+  EXPECT_EQ(log.kept()[100].as<ev::Initialized>()->mode, "visual");
   std::ifstream in(path);
   std::size_t lines = 0;
   for (std::string l; std::getline(in, l);) {

@@ -1,0 +1,34 @@
+#include "estimator/types/event.hpp"
+
+#include <stdexcept>
+#include <type_traits>
+
+namespace gf {
+namespace ev {
+
+bool isTyped(const std::string& type) {
+  return type == Initialized::kType || type == Solver::kType || type == Reset::kType || type == GnssEpoch::kType ||
+         type == GnssSatelliteRejected::kType;
+}
+
+}  // namespace ev
+
+Event::Event(TimeNs t, std::string type, nlohmann::json detail)
+    : t_ns(t), type(std::move(type)), detail(std::move(detail)) {
+  if (ev::isTyped(this->type))
+    throw std::logic_error("event '" + this->type + "' has a typed payload: make it with Event::of");
+}
+
+nlohmann::json Event::toJson() const {
+  nlohmann::json j = detail.is_object() ? detail : nlohmann::json::object();
+  std::visit(
+      [&j](const auto& p) {
+        if constexpr (!std::is_same_v<std::decay_t<decltype(p)>, std::monostate>) j.update(nlohmann::json(p));
+      },
+      payload);
+  j["t"] = toSec(t_ns);
+  j["type"] = type;
+  return j;
+}
+
+}  // namespace gf
