@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scenarios/core/scenario.hpp"
+#include "scenarios/run/figures.hpp"
 
 namespace gf {
 
@@ -22,12 +23,9 @@ struct CheckResult {
   }
 };
 
-/// `metrics` holds ate_rmse_m, drift_pct, rpe_1m_m, enu_rmse_m (GNSS), init_mode, init_time_s
-/// (any may be null), and for GNSS scenarios "gnss" (gnss_eval.hpp: lowspeed_gated_share,
-/// fast_gated_share, nlos_rejected_share, enu_drift.{h_drift_pct, baselines.<name>.h_drift_pct});
-/// `baselines` maps name -> {"ate_rmse_m": ..., "enu": {"ate_rmse_m": ...}}. The last check is
-/// always "coverage" (metrics.coverage.share >= checks.coverage_min).
-std::vector<CheckResult> evaluateChecks(const Checks& checks, const nlohmann::json& metrics,
-                                        const nlohmann::json& baselines);
+/// The scenario's checks on a run's figures (figures.hpp); `baselines` by name, an estimator
+/// variant's ENU trajectory as "<name>_enu". The last check is always "coverage"
+/// (metrics.coverage.share >= checks.coverage_min).
+std::vector<CheckResult> evaluateChecks(const Checks& checks, const RunMetrics& metrics, const BaselineTable& baselines);
 
 }  // namespace gf

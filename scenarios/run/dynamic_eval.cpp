@@ -54,10 +54,9 @@ void DynamicFeatureCounter::add(TimeNs frame_t_ns, const std::vector<FeatureVerd
   }
 }
 
-nlohmann::json DynamicFeatureCounter::toJson() const {
-  struct Sums {
-    int tracks = 0, removed = 0, judged = 0, in_solve = 0, dropped_before_solve = 0;
-  } people, stat, boundary;
+DynamicFeatureCounter::TrackSums DynamicFeatureCounter::sums() const {
+  TrackSums out;
+  Sums &people = out.people, &stat = out.stat, &boundary = out.boundary;
   for (const auto& [id, t] : tracks_) {
     if (t.on + t.off == 0) continue;  // never graded (no mask)
     Sums& s = 2 * t.on > t.on + t.off ? people : (t.on + t.near > 0 ? boundary : stat);
@@ -68,6 +67,25 @@ nlohmann::json DynamicFeatureCounter::toJson() const {
     s.in_solve += t.in_solve || t.removed;
     s.dropped_before_solve += !t.removed && !t.in_solve;
   }
+  return out;
+}
+
+DynamicFigures DynamicFeatureCounter::figures() const {
+  const TrackSums t = sums();
+  DynamicFigures f;
+  if (t.people.in_solve > 0) f.people_removed_share = double(t.people.removed) / t.people.in_solve;
+  if (t.stat.in_solve > 0) f.static_removed_share = double(t.stat.removed) / t.stat.in_solve;
+  f.people_removed = t.people.removed;
+  f.people_in_solve = t.people.in_solve;
+  f.static_removed = t.stat.removed;
+  f.static_in_solve = t.stat.in_solve;
+  f.detail = toJson();
+  return f;
+}
+
+nlohmann::json DynamicFeatureCounter::toJson() const {
+  const TrackSums t = sums();
+  const Sums &people = t.people, &stat = t.stat, &boundary = t.boundary;
   const auto sums = [](const Sums& s) {
     return nlohmann::json{{"tracks", s.tracks}, {"removed", s.removed}, {"judged", s.judged},
                           {"in_solve", s.in_solve}, {"dropped_before_solve", s.dropped_before_solve}};
@@ -108,9 +126,12 @@ void DynamicEval::afterFeed(const Measurement& m, const Estimator& est) {
   counter_.add(est.timings().back().t_ns, est.lastConsistencyVerdicts(), masks_);
 }
 
-nlohmann::json DynamicEval::finish() const {
-  if (blocked_.empty()) return counter_.toJson();
-  return {{"error", blocked_}, {"people_removed_share", nullptr}, {"static_removed_share", nullptr}};
+DynamicFigures DynamicEval::finish() const {
+  if (blocked_.empty()) return counter_.figures();
+  DynamicFigures f;
+  f.error = blocked_;
+  f.detail = {{"error", blocked_}, {"people_removed_share", nullptr}, {"static_removed_share", nullptr}};
+  return f;
 }
 
 std::unique_ptr<DynamicEval> makeDynamicEval(const Scenario& s, MeasurementSource& source, bool map_session) {
@@ -126,35 +147,29 @@ std::unique_ptr<DynamicEval> makeDynamicEval(const Scenario& s, MeasurementSourc
   return std::make_unique<DynamicEval>(source, seg, blocked);
 }
 
-void dynamicFeatureChecks(const DynamicFeaturesCheck& c, const nlohmann::json& metrics,
+void dynamicFeatureChecks(const DynamicFeaturesCheck& c, const std::optional<DynamicFigures>& d,
                           std::vector<CheckResult>& out) {
-  const nlohmann::json d = metrics.contains("dynamic") ? metrics.at("dynamic") : nlohmann::json();
-  const auto get = [&](const char* a, const char* b = nullptr, const char* k = nullptr) {
-    nlohmann::json j = d;
-    for (const char* key : {a, b, k}) {
-      if (!key) break;
-      if (!j.is_object() || !j.contains(key)) return nlohmann::json();
-      j = j.at(key);
-    }
-    return j;
-  };
-  const auto bound = [&](const char* metric, const char* group, double b, bool lower) {
-    const nlohmann::json v = get(metric);
-    CheckResult r{std::string("dynamic_features.") + metric, v, b, false, ""};
-    const std::string counts = fmt::format("{} of {} {} tracks that reached the solve removed",
-                                           get("tracks", group, "removed").dump(), get("tracks", group, "in_solve").dump(), group);
-    if (!v.is_number()) {
-      r.detail = "not measured (" + (d.is_object() && d.contains("error") ? d["error"].get<std::string>()
-                                     : d.is_null() ? std::string("no metrics.dynamic") : counts) + ")";
+  const auto bound = [&](const char* metric, const char* group, const Measured& v, int removed, int in_solve,
+                         double b, bool lower) {
+    CheckResult r{std::string("dynamic_features.") + metric, toJson(v), b, false, ""};
+    const std::string counts = fmt::format("{} of {} {} tracks that reached the solve removed", removed, in_solve, group);
+    if (!v) {
+      r.detail = "not measured (" + (!d ? std::string("no metrics.dynamic") : !d->error.empty() ? d->error : counts) + ")";
     } else {
-      r.passed = lower ? v.get<double>() >= b : v.get<double>() <= b;
-      r.detail = fmt::format("{:.3f} {} {:.3f} ({})", v.get<double>(),
-                             lower ? (r.passed ? ">=" : "<") : (r.passed ? "<=" : ">"), b, counts);
+      r.passed = lower ? *v >= b : *v <= b;
+      r.detail = fmt::format("{:.3f} {} {:.3f} ({})", *v, lower ? (r.passed ? ">=" : "<") : (r.passed ? "<=" : ">"), b,
+                             counts);
     }
     out.push_back(r);
   };
-  if (c.people_removed_min >= 0) bound("people_removed_share", "people", c.people_removed_min, true);
-  if (c.static_removed_max >= 0) bound("static_removed_share", "static", c.static_removed_max, false);
+  const DynamicFigures none;
+  const DynamicFigures& f = d ? *d : none;
+  if (c.people_removed_min >= 0)
+    bound("people_removed_share", "people", f.people_removed_share, f.people_removed, f.people_in_solve,
+          c.people_removed_min, true);
+  if (c.static_removed_max >= 0)
+    bound("static_removed_share", "static", f.static_removed_share, f.static_removed, f.static_in_solve,
+          c.static_removed_max, false);
 }
 
 }  // namespace gf

@@ -25,6 +25,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,7 @@
 #include "estimator/backend/estimator.hpp"
 #include "scenarios/core/scenario.hpp"
 #include "scenarios/run/checks.hpp"
+#include "scenarios/run/figures.hpp"
 #include "scenarios/run/source.hpp"
 
 namespace gf {
@@ -54,8 +56,17 @@ class DynamicFeatureCounter {
   /// tracks.{people,static}.{tracks,removed,judged,in_solve,dropped_before_solve},
   /// observations.{people,static}.{judged,removed,removed_share}, frames, observations_without_mask.
   nlohmann::json toJson() const;
+  /// The shares the checks read, with toJson() as their detail.
+  DynamicFigures figures() const;
 
  private:
+  struct Sums {
+    int tracks = 0, removed = 0, judged = 0, in_solve = 0, dropped_before_solve = 0;
+  };
+  struct TrackSums {
+    Sums people, stat, boundary;
+  };
+  TrackSums sums() const;
   struct Track {
     int on = 0, off = 0;       // distinct evaluated observations on / off the mask
     int near = 0;              // of the off ones: within band_px of the mask
@@ -82,7 +93,7 @@ class DynamicEval {
   /// without mask. `blocked`: why no masks can be had (e.g. taken by the map session), or "".
   DynamicEval(MeasurementSource& source, std::string segment_dir, std::string blocked);
   void afterFeed(const Measurement& m, const Estimator& est);
-  nlohmann::json finish() const;
+  DynamicFigures finish() const;
 
  private:
   MeasurementSource& source_;
@@ -97,8 +108,9 @@ class DynamicEval {
 /// dense-map evaluation also wants the live masks (it takes them: reported as not measured).
 std::unique_ptr<DynamicEval> makeDynamicEval(const Scenario& s, MeasurementSource& source, bool map_session);
 
-/// The checks.dynamic_features results on metrics.dynamic (a null share fails, with detail).
-void dynamicFeatureChecks(const DynamicFeaturesCheck& c, const nlohmann::json& metrics,
+/// The checks.dynamic_features results on metrics.dynamic (an empty share fails, with detail;
+/// d empty: not evaluated).
+void dynamicFeatureChecks(const DynamicFeaturesCheck& c, const std::optional<DynamicFigures>& d,
                           std::vector<CheckResult>& out);
 
 }  // namespace gf

@@ -66,6 +66,9 @@ bool errorsAt(const std::vector<StampedPose>& truth, const std::vector<StampedPo
   return a != traj.end() && b != traj.rend() && a->t < b->t && err(*a, e0) && err(*b, e1);
 }
 
+/// A figure computed into a detail block, read back as the typed value it is.
+Measured measured(const nlohmann::json& v) { return v.is_number() ? Measured(v.get<double>()) : Measured(); }
+
 void addDriftPct(nlohmann::json& j, double distance_m) {
   j["h_drift_pct"] = j["h_rmse_m"].is_number() && distance_m > 0
                          ? nlohmann::json(100.0 * j["h_rmse_m"].get<double>() / distance_m)
@@ -90,12 +93,14 @@ nlohmann::json horizontalErrors(const std::vector<StampedPose>& truth, const std
   return {{"h_rmse_m", std::sqrt(sq / n)}, {"h_final_m", last}, {"poses", n}};
 }
 
-nlohmann::json enuDriftMetrics(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& est_enu,
+CompareFigures enuDriftMetrics(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& est_enu,
                                const NamedTrajectories& locals) {
-  nlohmann::json out = {{"h_drift_pct", nullptr}};
+  CompareFigures f;
+  nlohmann::json& out = f.detail;
+  out = {{"h_drift_pct", nullptr}};
   if (est_enu.empty() || truth.empty()) {
     out["error"] = est_enu.empty() ? "no ENU trajectory (GNSS fusion never initialized)" : "no ground truth";
-    return out;
+    return f;
   }
   double t0 = std::max(est_enu.front().t, truth.front().t), t1 = std::min(est_enu.back().t, truth.back().t);
   for (const auto& [name, traj] : locals)
@@ -115,13 +120,17 @@ nlohmann::json enuDriftMetrics(const std::vector<StampedPose>& truth, const std:
     if (p.ok) b["placed_at_s"] = traj.front().t;
     addDriftPct(b, dist);
     out["baselines"][name] = b;
+    f.baselines[name] = measured(b["h_drift_pct"]);
   }
-  return out;
+  f.estimator = measured(out["h_drift_pct"]);
+  return f;
 }
 
-nlohmann::json errorGrowthMetrics(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& est_enu,
+CompareFigures errorGrowthMetrics(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& est_enu,
                                   const NamedTrajectories& locals, double t0, double t1) {
-  nlohmann::json out = {{"window_s", {t0, t1}}, {"baselines", nlohmann::json::object()}};
+  CompareFigures f;
+  nlohmann::json& out = f.detail;
+  out = {{"window_s", {t0, t1}}, {"baselines", nlohmann::json::object()}};
   const auto one = [&](const std::vector<StampedPose>& traj, const Placement& p) {
     double e0 = 0, e1 = 0;
     if (!p.ok || !errorsAt(truth, traj, t0, t1, p, &e0, &e1))
@@ -139,16 +148,19 @@ nlohmann::json errorGrowthMetrics(const std::vector<StampedPose>& truth, const s
     nlohmann::json b = one(traj, placementAt(truth, traj, t0));
     b["placement"] = "truth position and yaw at the window start";
     out["baselines"][name] = b;
+    f.baselines[name] = measured(b["growth_m"]);
   }
-  return out;
+  f.estimator = measured(out["estimator"]["growth_m"]);
+  return f;
 }
 
-nlohmann::json gnssMetrics(const Scenario& s, const std::vector<Event>& events, const std::vector<StampedPose>& truth,
-                           const std::vector<StampedPose>& est_enu, const NamedTrajectories& baselines) {
+GnssFigures gnssMetrics(const Scenario& s, const std::vector<Event>& events, const std::vector<StampedPose>& truth,
+                        const std::vector<StampedPose>& est_enu, const NamedTrajectories& baselines) {
   const GnssCheck& c = s.checks.gnss;
-  nlohmann::json out = lowSpeedGatingMetrics(events, truth, c.lowspeed_mps);
-  out.update(nlosRejectionMetrics(events, s.sim.gnss.truth_log.get()));
-  out["outage"] = outageEventMetrics(events, s.sim.gnss.truth_log.get(),
+  GnssFigures out;
+  out.lowspeed = lowSpeedGatingMetrics(events, truth, c.lowspeed_mps);
+  out.nlos = nlosRejectionMetrics(events, s.sim.gnss.truth_log.get());
+  out.outage = outageEventMetrics(events, s.sim.gnss.truth_log.get(),
                                      {c.outage_max_sats, c.outage_min_elevation_deg, c.outage_min_s,
                                       1.0 / s.sim.camera.rate_hz});  // events come with camera frames
   std::vector<std::string> names = c.drift_must_beat;
@@ -159,9 +171,9 @@ nlohmann::json gnssMetrics(const Scenario& s, const std::vector<Event>& events, 
       if (std::find(keep.begin(), keep.end(), name) != keep.end()) sel.emplace_back(name, traj);
     return sel;
   };
-  out["enu_drift"] = enuDriftMetrics(truth, est_enu, named(names));
+  out.enu_drift = enuDriftMetrics(truth, est_enu, named(names));
   if (c.growth_t0_s >= 0)
-    out["growth"] = errorGrowthMetrics(truth, est_enu, named(c.growth_must_beat),
+    out.growth = errorGrowthMetrics(truth, est_enu, named(c.growth_must_beat),
                                        c.growth_t0_s, c.growth_t1_s);
   return out;
 }

@@ -11,15 +11,7 @@
 namespace gf {
 namespace {
 
-nlohmann::json share(int num, int den) { return den > 0 ? nlohmann::json(double(num) / den) : nlohmann::json(); }
-
-struct LowSpeedCounts {
-  int epochs_total = 0;        // gnss_epoch events
-  int no_truth = 0;            // outside the truth's span
-  int before_init_slow = 0;    // slow epochs before the fusion ran (reported, not graded)
-  int slow = 0, slow_gated = 0, slow_used = 0;  // fusion running, truth speed below the bound
-  int fast = 0, fast_gated = 0;
-};
+Measured share(int num, int den) { return den > 0 ? Measured(double(num) / den) : Measured(); }
 
 }  // namespace
 
@@ -46,49 +38,45 @@ double truthHorizontalSpeed(const std::vector<StampedPose>& truth, double t, dou
   return (pb.p - pa.p).head<2>().norm() / (b - a);
 }
 
-nlohmann::json lowSpeedGatingMetrics(const std::vector<Event>& events, const std::vector<StampedPose>& truth,
-                                     double lowspeed_mps) {
-  LowSpeedCounts c;
+LowSpeedFigures lowSpeedGatingMetrics(const std::vector<Event>& events, const std::vector<StampedPose>& truth,
+                                      double lowspeed_mps) {
+  LowSpeedFigures c;
+  c.truth_speed_max_mps = lowspeed_mps;
   for (const auto& e : events) {
     const auto* ep = e.as<ev::GnssEpoch>();
     if (!ep) continue;
     ++c.epochs_total;
     const double v = truthHorizontalSpeed(truth, toSec(e.t_ns));
     if (v < 0) {
-      ++c.no_truth;
+      ++c.epochs_without_truth;
       continue;
     }
     const bool slow = v < lowspeed_mps;
-    const std::string& gated = ep->gated;
-    if (gated == "not_initialized") {
-      c.before_init_slow += slow;
+    if (ep->gated == "not_initialized") {
+      c.slow_epochs_before_init += slow;  // reported, not graded: nothing is fused yet
       continue;
     }
-    const bool speed_gated = gated == "lowspeed";
+    const bool speed_gated = ep->gated == "lowspeed";
     // Gated means no pseudorange went in, not merely the estimator's label saying so.
     const bool none_used = ep->pr_used == 0;
     if (slow) {
-      ++c.slow;
+      ++c.slow_epochs;
       c.slow_gated += speed_gated && none_used;
-      c.slow_used += !none_used;
+      c.slow_with_pseudoranges_used += !none_used;
     } else {
-      ++c.fast;
+      ++c.fast_epochs;
       c.fast_gated += speed_gated;
     }
   }
-  return {{"lowspeed_gated_share", share(c.slow_gated, c.slow)},
-          {"fast_gated_share", share(c.fast_gated, c.fast)},
-          {"lowspeed", {{"truth_speed_max_mps", lowspeed_mps}, {"epochs_total", c.epochs_total},
-                        {"epochs_without_truth", c.no_truth}, {"slow_epochs_before_init", c.before_init_slow},
-                        {"slow_epochs", c.slow}, {"slow_gated", c.slow_gated},
-                        {"slow_with_pseudoranges_used", c.slow_used},
-                        {"fast_epochs", c.fast}, {"fast_gated", c.fast_gated}}}};
+  c.lowspeed_gated_share = share(c.slow_gated, c.slow_epochs);
+  c.fast_gated_share = share(c.fast_gated, c.fast_epochs);
+  return c;
 }
 
-nlohmann::json nlosRejectionMetrics(const std::vector<Event>& events, const sim::GnssTruthLog* log) {
-  nlohmann::json out = {{"nlos_rejected_share", nullptr}, {"los_rejected_share", nullptr}};
+NlosFigures nlosRejectionMetrics(const std::vector<Event>& events, const sim::GnssTruthLog* log) {
+  NlosFigures out;
   if (!log || log->epochs.empty()) {
-    out["nlos"] = {{"error", "no GNSS truth log (only a live simulator run has one)"}};
+    out.error = "no GNSS truth log (only a live simulator run has one)";
     return out;
   }
   std::map<TimeNs, std::string> gated;
@@ -121,11 +109,13 @@ nlohmann::json nlosRejectionMetrics(const std::vector<Event>& events, const sim:
       }
     }
   }
-  out["nlos_rejected_share"] = share(nlos_rej, nlos);
-  out["los_rejected_share"] = share(los_rej, los);
-  out["nlos"] = {{"epochs_graded", graded}, {"epochs_skipped", skipped}, {"sat_epochs", nlos},
-                 {"rejected", nlos_rej}, {"rejected_by_reason", by_reason},
-                 {"los_sat_epochs", los}, {"los_rejected", los_rej}};
+  out.nlos_rejected_share = share(nlos_rej, nlos);
+  out.los_rejected_share = share(los_rej, los);
+  out.sat_epochs = nlos;
+  out.rejected = nlos_rej;
+  out.los_sat_epochs = los;
+  out.los_rejected = los_rej;
+  out.detail = {{"epochs_graded", graded}, {"epochs_skipped", skipped}, {"rejected_by_reason", by_reason}};
   return out;
 }
 

@@ -19,6 +19,7 @@
 #include "estimator/io/tum.hpp"
 #include "estimator/types/event.hpp"
 #include "scenarios/core/scenario.hpp"
+#include "scenarios/run/figures.hpp"
 #include "sim/gnss/gnss_truth.hpp"
 
 namespace gf {
@@ -33,14 +34,14 @@ bool truthPoseAt(const std::vector<StampedPose>& truth, double t, Pose& out);
 /// the truth's span); negative when the truth does not cover t.
 double truthHorizontalSpeed(const std::vector<StampedPose>& truth, double t, double half_window_s = 0.05);
 
-/// {"lowspeed_gated_share": share or null (no such epoch), "fast_gated_share": share of the
-/// faster epochs gated for speed or null, "lowspeed": counts}; lowspeed_mps: truth speed bound.
-nlohmann::json lowSpeedGatingMetrics(const std::vector<Event>& events, const std::vector<StampedPose>& truth,
-                                     double lowspeed_mps);
+/// lowspeed_gated_share (empty: no such epoch), fast_gated_share (of the faster epochs, gated for
+/// speed) and the counts; lowspeed_mps: truth speed bound.
+LowSpeedFigures lowSpeedGatingMetrics(const std::vector<Event>& events, const std::vector<StampedPose>& truth,
+                                      double lowspeed_mps);
 
-/// {"nlos_rejected_share": share or null, "los_rejected_share": ..., "nlos": counts by reason
-/// and the epochs skipped by gating status}. log null or empty: shares null with "error".
-nlohmann::json nlosRejectionMetrics(const std::vector<Event>& events, const sim::GnssTruthLog* log);
+/// nlos_rejected_share, los_rejected_share and counts (detail: by reason, the epochs skipped by
+/// gating status). log null or empty: shares empty with `error`.
+NlosFigures nlosRejectionMetrics(const std::vector<Event>& events, const sim::GnssTruthLog* log);
 
 /// Horizontal errors of one trajectory against the truth at its stamps in [t0, t1] (s), after
 /// mapping each position through p -> Rz(yaw) p + offset: {"h_rmse_m", "h_final_m", "poses"}
@@ -50,20 +51,20 @@ nlohmann::json horizontalErrors(const std::vector<StampedPose>& truth, const std
 
 /// ENU drift comparison: the span is where the estimate's ENU trajectory, every named local
 /// trajectory and the truth overlap; the locals are placed by their first pose (position + yaw
-/// of the truth there). {"span_s", "distance_m", "estimator": {..., "h_drift_pct"},
-/// "baselines": {name: {...}}}; h_drift_pct = 100 * horizontal RMSE / distance travelled.
-nlohmann::json enuDriftMetrics(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& est_enu,
+/// of the truth there). h_drift_pct = 100 * horizontal RMSE / distance travelled, of the
+/// estimator and of each local; detail: {"span_s", "distance_m", "estimator": {...},
+/// "baselines": {name: {...}}}.
+CompareFigures enuDriftMetrics(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& est_enu,
                                const NamedTrajectories& locals);
 
-/// metrics.gnss of a GNSS scenario: the three above, for the baselines named by
-/// checks.gnss.drift_must_beat plus "no_gnss" when it ran.
 /// Horizontal ENU error growth over [t0, t1] (s): the error at the last pose at or before t1 minus
 /// the one at the first pose at or after t0; every trajectory, the estimator's ENU one too, placed
 /// by the truth position and yaw at its first pose in the window (its error there is 0, a perfect
-/// start for all). metrics.gnss.growth: window_s, estimator / baselines.<name>: h_error_start_m,
-/// h_error_end_m, growth_m (null with an error when no poses span the window); estimator.as_is:
-/// the same for the ENU trajectory without placement.
-nlohmann::json errorGrowthMetrics(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& est_enu,
+/// start for all). growth_m of the estimator and of each local; detail (metrics.gnss.growth):
+/// window_s, estimator / baselines.<name>: h_error_start_m, h_error_end_m, growth_m (null with an
+/// error when no poses span the window); estimator.as_is: the same for the ENU trajectory
+/// without placement.
+CompareFigures errorGrowthMetrics(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& est_enu,
                                   const NamedTrajectories& locals, double t0, double t1);
 
 /// What counts as an outage in the sim's truth log.
@@ -79,14 +80,15 @@ struct OutageTruth {
 /// shorter than min_outage_s are counted but not graded. For each graded outage, entry delay =
 /// its gnss_degraded event (the first after the previous outage, up to this one's end) - its
 /// first epoch, exit delay = the next gnss_recovered - the first epoch with enough satellites
-/// again. {"entry_delay_max_s", "exit_delay_max_s" (null when nothing to grade or an event is
-/// missing), "entry_delay_min_s", "exit_delay_min_s" (an event before its truth epoch gives a
-/// negative delay), "early_tolerance_s", "outages", "counts"}; log null or empty: null values
-/// with "error".
-nlohmann::json outageEventMetrics(const std::vector<Event>& events, const sim::GnssTruthLog* log,
-                                  const OutageTruth& truth);
+/// again. entry/exit_delay_max_s (empty when nothing to grade or an event is missing),
+/// entry/exit_delay_min_s (an event before its truth epoch gives a negative delay), the counts;
+/// detail: the truth definition and the outages. log null or empty: empty values with `error`.
+OutageFigures outageEventMetrics(const std::vector<Event>& events, const sim::GnssTruthLog* log,
+                                 const OutageTruth& truth);
 
-nlohmann::json gnssMetrics(const Scenario& s, const std::vector<Event>& events, const std::vector<StampedPose>& truth,
-                           const std::vector<StampedPose>& est_enu, const NamedTrajectories& baselines);
+/// metrics.gnss of a GNSS scenario: the figures above (growth with a growth window), drift for
+/// the baselines named by checks.gnss.drift_must_beat plus "no_gnss" when it ran.
+GnssFigures gnssMetrics(const Scenario& s, const std::vector<Event>& events, const std::vector<StampedPose>& truth,
+                        const std::vector<StampedPose>& est_enu, const NamedTrajectories& baselines);
 
 }  // namespace gf

@@ -39,15 +39,15 @@ nlohmann::json sec(TimeNs t) { return toSec(t); }
 
 }  // namespace
 
-nlohmann::json outageEventMetrics(const std::vector<Event>& events, const sim::GnssTruthLog* log,
-                                  const OutageTruth& truth) {
+OutageFigures outageEventMetrics(const std::vector<Event>& events, const sim::GnssTruthLog* log,
+                                 const OutageTruth& truth) {
   const double min_outage_s = truth.min_outage_s;
-  nlohmann::json out = {{"truth_max_sats", truth.max_sats}, {"truth_min_elevation_deg", truth.min_elevation_deg},
-                        {"min_outage_s", min_outage_s}, {"early_tolerance_s", truth.early_tolerance_s},
-                        {"entry_delay_max_s", nullptr}, {"exit_delay_max_s", nullptr},
-                        {"entry_delay_min_s", nullptr}, {"exit_delay_min_s", nullptr}};
+  OutageFigures out;
+  out.early_tolerance_s = truth.early_tolerance_s;
+  out.detail = {{"truth_max_sats", truth.max_sats}, {"truth_min_elevation_deg", truth.min_elevation_deg},
+                {"min_outage_s", min_outage_s}};
   if (!log || log->epochs.empty()) {
-    out["error"] = "no GNSS truth log (only a live simulator run has one)";
+    out.error = "no GNSS truth log (only a live simulator run has one)";
     return out;
   }
   std::vector<TimeNs> degraded, recovered;
@@ -109,15 +109,17 @@ nlohmann::json outageEventMetrics(const std::vector<Event>& events, const sim::G
   }
   int false_degraded = 0;
   for (bool m : degraded_matched) false_degraded += !m;
-  if (entry_max && missed == 0) out["entry_delay_max_s"] = *entry_max;  // a miss: not measured
-  if (exit_max && unrecovered == 0) out["exit_delay_max_s"] = *exit_max;
-  if (entry_min) out["entry_delay_min_s"] = *entry_min;
-  if (exit_min) out["exit_delay_min_s"] = *exit_min;
-  out["outages"] = list;
-  out["counts"] = {{"graded", graded}, {"shorter_than_min", short_ones}, {"missed", missed},
-                   {"not_recovered", unrecovered}, {"open_at_run_end", open_at_end},
-                   {"degraded_events", degraded.size()}, {"degraded_outside_outages", false_degraded},
-                   {"recovered_events", recovered.size()}};
+  if (missed == 0) out.entry_delay_max_s = entry_max;  // a miss: not measured
+  if (unrecovered == 0) out.exit_delay_max_s = exit_max;
+  out.entry_delay_min_s = entry_min;
+  out.exit_delay_min_s = exit_min;
+  out.graded = graded;
+  out.missed = missed;
+  out.not_recovered = unrecovered;
+  out.degraded_outside_outages = false_degraded;
+  out.detail["outages"] = list;
+  out.detail["counts"] = {{"shorter_than_min", short_ones}, {"open_at_run_end", open_at_end},
+                          {"degraded_events", degraded.size()}, {"recovered_events", recovered.size()}};
   return out;
 }
 

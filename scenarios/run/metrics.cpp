@@ -8,78 +8,78 @@
 
 namespace gf {
 
-nlohmann::json accuracyMetrics(const std::vector<StampedPose>& gt, const std::vector<StampedPose>& est,
-                               eval::AlignMode align, eval::EvalResult* result) {
-  nlohmann::json m = {{"ate_rmse_m", nullptr}, {"ate_rot_rmse_deg", nullptr}, {"drift_pct", nullptr},
-                      {"distance_m", nullptr}, {"matched_poses", 0}};
+AccuracyFigures accuracyMetrics(const std::vector<StampedPose>& gt, const std::vector<StampedPose>& est,
+                                eval::AlignMode align, eval::EvalResult* result) {
+  AccuracyFigures m;
   eval::EvalOptions opts;
   opts.align = align;
   try {
     const eval::EvalResult r = eval::evaluate(gt, est, opts);
-    m["ate_rmse_m"] = r.ate_trans_m.rmse;
+    m.ate_rmse_m = r.ate_trans_m.rmse;
     // An ill-posed fit's rotation is arbitrary within its leverage: no rotation ATE from it.
-    m["ate_rot_rmse_deg"] = r.alignment_ill_posed ? nlohmann::json() : nlohmann::json(r.ate_rot_deg.rmse);
-    m["align"] = eval::toString(align);
-    m["alignment_rotation_leverage_deg"] = r.rotation_leverage_deg;
-    m["alignment_ill_posed"] = r.alignment_ill_posed;
-    m["ate_max_m"] = r.ate_trans_m.max;
-    m["matched_poses"] = r.matched;
-    m["distance_m"] = r.matched_length_m;
-    if (r.matched_length_m > 0) m["ate_pct"] = 100.0 * r.ate_trans_m.rmse / r.matched_length_m;
+    if (!r.alignment_ill_posed) m.ate_rot_rmse_deg = r.ate_rot_deg.rmse;
+    m.align = eval::toString(align);
+    m.rotation_leverage_deg = r.rotation_leverage_deg;
+    m.ill_posed = r.alignment_ill_posed;
+    m.ate_max_m = r.ate_trans_m.max;
+    m.matched_poses = r.matched;
+    m.distance_m = r.matched_length_m;
+    if (r.matched_length_m > 0) m.ate_pct = 100.0 * r.ate_trans_m.rmse / r.matched_length_m;
     for (const auto& rpe : r.rpe) {
       const std::string unit = rpe.unit == eval::RpeUnit::Metres ? "m" : "s";
-      if (rpe.trans_m.count > 0)
-        m[fmt::format("rpe_{:g}{}_m", rpe.delta, unit)] = rpe.trans_m.rmse;
+      if (rpe.trans_m.count > 0) m.rpe_m[fmt::format("rpe_{:g}{}_m", rpe.delta, unit)] = rpe.trans_m.rmse;
     }
     if (!r.est_aligned.empty() && r.matched_length_m > 0) {
       const double final_err = (r.est_aligned.back().T.p - r.gt_matched.back().T.p).norm();
-      m["final_error_m"] = final_err;
-      m["drift_pct"] = 100.0 * final_err / r.matched_length_m;
+      m.final_error_m = final_err;
+      m.drift_pct = 100.0 * final_err / r.matched_length_m;
     }
     if (result) *result = r;
   } catch (const std::exception& e) {
-    m["eval_error"] = e.what();
+    m = AccuracyFigures{};
+    m.eval_error = e.what();
   }
   return m;
 }
 
 nlohmann::json alignmentComparison(const std::vector<StampedPose>& gt, const std::vector<StampedPose>& est,
-                                   const nlohmann::json& primary, eval::AlignMode primary_mode) {
+                                   const AccuracyFigures& primary, eval::AlignMode primary_mode) {
   nlohmann::json out = nlohmann::json::object();
   for (const eval::AlignMode mode : {eval::AlignMode::POSYAW, eval::AlignMode::SE3}) {
-    const nlohmann::json m = mode == primary_mode ? primary : accuracyMetrics(gt, est, mode);
-    nlohmann::json& o = out[eval::toString(mode)];
-    for (const char* k : {"ate_rmse_m", "ate_rot_rmse_deg", "drift_pct", "alignment_rotation_leverage_deg",
-                          "alignment_ill_posed"})
-      o[k] = m.contains(k) ? m[k] : nlohmann::json();
+    const AccuracyFigures m = mode == primary_mode ? primary : accuracyMetrics(gt, est, mode);
+    const bool ok = m.eval_error.empty();
+    out[eval::toString(mode)] = {{"ate_rmse_m", toJson(m.ate_rmse_m)}, {"ate_rot_rmse_deg", toJson(m.ate_rot_rmse_deg)},
+                                 {"drift_pct", toJson(m.drift_pct)},
+                                 {"alignment_rotation_leverage_deg", ok ? nlohmann::json(m.rotation_leverage_deg) : nlohmann::json()},
+                                 {"alignment_ill_posed", ok ? nlohmann::json(m.ill_posed) : nlohmann::json()}};
   }
   return out;
 }
 
-nlohmann::json initMetrics(const std::vector<Event>& events) {
+InitFigures initMetrics(const std::vector<Event>& events) {
   for (const auto& e : events)
-    if (const auto* init = e.as<ev::Initialized>()) return {{"init_mode", init->mode}, {"init_time_s", toSec(e.t_ns)}};
-  return {{"init_mode", nullptr}, {"init_time_s", nullptr}};
+    if (const auto* init = e.as<ev::Initialized>()) return {init->mode, toSec(e.t_ns)};
+  return {};
 }
 
-nlohmann::json visualRejoinMetrics(const std::vector<Event>& events,
-                                   const std::vector<std::pair<double, double>>& windows) {
-  nlohmann::json m = {{"fault_end_s", nullptr}, {"first_visual_solve_s", nullptr}, {"delay_s", nullptr}};
+VisualRejoinFigures visualRejoinMetrics(const std::vector<Event>& events,
+                                        const std::vector<std::pair<double, double>>& windows) {
+  VisualRejoinFigures m;
   if (windows.empty()) {
-    m["reason"] = "no window of the fault in the run";
+    m.reason = "no window of the fault in the run";
     return m;
   }
   double end = windows.front().second;
   for (const auto& w : windows) end = std::max(end, w.second);
-  m["fault_end_s"] = end;
+  m.fault_end_s = end;
   for (const auto& e : events) {
     const auto* solve = e.as<ev::Solver>();
     if (!solve || toSec(e.t_ns) < end - 1e-6 || solve->landmarks <= 0) continue;
-    m["first_visual_solve_s"] = toSec(e.t_ns);
-    m["delay_s"] = std::max(0.0, toSec(e.t_ns) - end);
+    m.first_visual_solve_s = toSec(e.t_ns);
+    m.delay_s = std::max(0.0, toSec(e.t_ns) - end);
     return m;
   }
-  m["reason"] = "no solve with visual landmarks after the fault";
+  m.reason = "no solve with visual landmarks after the fault";
   return m;
 }
 

@@ -67,7 +67,7 @@ Windows detectionTruth(const std::string& truth, const RunRecord& rec) {
 
 /// Share of the camera frames from `from_s` on with an estimated pose within max_dt (the
 /// evaluation's association tolerance).
-nlohmann::json coverageMetrics(const std::vector<double>& frames, const std::vector<StampedPose>& est, double from_s) {
+CoverageFigures coverageMetrics(const std::vector<double>& frames, const std::vector<StampedPose>& est, double from_s) {
   const double max_dt = eval::EvalOptions{}.max_dt;
   int n = 0, with = 0;
   std::size_t k = 0;
@@ -77,8 +77,7 @@ nlohmann::json coverageMetrics(const std::vector<double>& frames, const std::vec
     while (k < est.size() && est[k].t < t - max_dt) ++k;
     with += k < est.size() && std::abs(est[k].t - t) <= max_dt;
   }
-  return {{"from_s", from_s}, {"frames", n}, {"frames_with_pose", with},
-          {"share", n > 0 ? nlohmann::json(double(with) / n) : nlohmann::json()}};
+  return {from_s, n, with, n > 0 ? Measured(double(with) / n) : Measured()};
 }
 
 }  // namespace
@@ -98,36 +97,34 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
 
   const eval::AlignMode align = eval::parseAlignMode(s.checks.accuracy.align);
   eval::EvalResult est_eval;
-  nlohmann::json metrics = accuracyMetrics(rec.truth, rec.estimate, align, &est_eval);
-  metrics["ate_by_alignment"] = alignmentComparison(rec.truth, rec.estimate, metrics, align);
-  metrics.update(initMetrics(rec.events));
+  RunMetrics metrics;
+  metrics.accuracy = accuracyMetrics(rec.truth, rec.estimate, align, &est_eval);
+  metrics.ate_by_alignment = alignmentComparison(rec.truth, rec.estimate, metrics.accuracy, align);
+  metrics.init = initMetrics(rec.events);
   if (s.checks.visual_rejoin.enabled())
-    metrics["visual_rejoin"] =
+    metrics.visual_rejoin =
         visualRejoinMetrics(rec.events, truthWindows(s.checks.visual_rejoin.after, rec.faults, rec.still_windows));
   if (gnss) {
-    metrics["enu"] = accuracyMetrics(rec.truth, rec.estimate_enu, eval::AlignMode::NONE);
-    metrics["enu_rmse_m"] = metrics["enu"].contains("ate_rmse_m") ? metrics["enu"]["ate_rmse_m"] : nlohmann::json();
-    metrics["gnss"] = gnssMetrics(s, rec.events, rec.truth, rec.estimate_enu, rec.baselines);  // gnss_eval.hpp
+    metrics.enu = accuracyMetrics(rec.truth, rec.estimate_enu, eval::AlignMode::NONE);
+    metrics.gnss = gnssMetrics(s, rec.events, rec.truth, rec.estimate_enu, rec.baselines);  // gnss_eval.hpp
   }
-  metrics["events"] = rec.event_count;
+  metrics.events = rec.event_count;
   const double grade_from = s.checks.gradeFrom();
-  metrics["coverage"] = coverageMetrics(rec.camera_frames, rec.estimate, grade_from);
-  if (!rec.map_metrics.is_null()) metrics.update(rec.map_metrics);
-  if (!s.checks.detections.empty()) {
-    const nlohmann::json init = metrics["init_time_s"];
-    const GradingSpan span{grade_from, init.is_number() ? init.get<double>() : -1.0};
-    for (const auto& d : s.checks.detections)
-      metrics["detections"][d.key()] =
-          gradeDetection(d, rec.camera_frames, rec.events, detectionTruth(d.truth, rec), span).toJson();
-  }
-  nlohmann::json baselines = nlohmann::json::object();
+  metrics.coverage = coverageMetrics(rec.camera_frames, rec.estimate, grade_from);
+  metrics.map = rec.map_metrics;
+  metrics.dynamic = rec.dynamic;
+  const GradingSpan span{grade_from, metrics.init.time_s.value_or(-1.0)};
+  for (const auto& d : s.checks.detections)
+    metrics.detections[d.key()] = gradeDetection(d, rec.camera_frames, rec.events, detectionTruth(d.truth, rec), span);
+  BaselineTable baselines;
   std::vector<std::pair<std::string, eval::EvalResult>> baseline_evals;
   for (const auto& [name, traj] : rec.baselines) {
     writeTum((dir / ("baseline_" + name + ".tum")).string(), traj);
     eval::EvalResult r;
-    baselines[name] = accuracyMetrics(rec.truth, traj, align, &r);
-    baselines[name]["ate_by_alignment"] = alignmentComparison(rec.truth, traj, baselines[name], align);
-    if (gnss) baselines[name]["enu"] = accuracyMetrics(rec.truth, traj, eval::AlignMode::NONE);
+    BaselineFigures& b = baselines[name];
+    b.local = accuracyMetrics(rec.truth, traj, align, &r);
+    b.ate_by_alignment = alignmentComparison(rec.truth, traj, b.local, align);
+    if (gnss) b.enu = accuracyMetrics(rec.truth, traj, eval::AlignMode::NONE);
     baseline_evals.emplace_back(name, r);
   }
   const auto checks = evaluateChecks(s.checks, metrics, baselines);
@@ -143,8 +140,8 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
                  {"gating", s.gatesThisRun()},
                  {"gating_reason", s.gatesThisRun() || !s.gating ? s.gating_reason
                                                                  : "ci_variant full: " + s.ci_variant_reason},
-                 {"passed", out.passed}, {"validity", toJson(rec.validity)}, {"checks", jchecks}, {"metrics", metrics},
-                 {"baselines", baselines}, {"timing", timingJson(rec)}};
+                 {"passed", out.passed}, {"validity", toJson(rec.validity)}, {"checks", jchecks}, {"metrics", metrics.toJson()},
+                 {"baselines", toJson(baselines)}, {"timing", timingJson(rec)}};
   if (opts.plots) {
     writePlots(dir.string(), rec, est_eval, baseline_evals);
     writeTimelinePlot(dir.string(), s.checks.accuracy.align, s.name + " (seed " + std::to_string(s.sim.seed) + ")");

@@ -2,6 +2,7 @@
 // results.json, report.md, plots).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "estimator/backend/estimator.hpp"
 #include "estimator/io/tum.hpp"
 #include "estimator/types/event.hpp"
+#include "scenarios/run/figures.hpp"
 #include "scenarios/run/runner.hpp"
 #include "scenarios/run/sim_truth.hpp"
 #include "scenarios/run/validity.hpp"
@@ -32,6 +34,7 @@ struct RunRecord {
   std::vector<Estimator::FrameTiming> timings;
   nlohmann::json estimator_config;
   nlohmann::json map_metrics;          // dense map metrics (scenarios/run/map_eval.hpp), null when off
+  std::optional<DynamicFigures> dynamic;  // walking people (dynamic_eval.hpp), with checks.dynamic_features
   std::vector<FrameLabel> labels;      // per camera frame truth labels (labels.csv), empty without
   RunValidity validity;                // what the physics did vs the scenario (not measured on replay without validity.json)
   double sim_time_s = 0;      // scenario time covered, s

@@ -247,7 +247,7 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
   if (!labels.empty()) rec.labels = readFrameLabels(labels);
   rec.estimator_config = toJson(est_opts);
   if (map) rec.map_metrics = map->finish(scenario, rec, opts.out_dir);
-  if (dyn) rec.map_metrics["dynamic"] = dyn->finish();  // -> metrics.dynamic (merged like the map's)
+  if (dyn) rec.dynamic = dyn->finish();
   return writeRunOutputs(scenario, rec, opts);
 }
 

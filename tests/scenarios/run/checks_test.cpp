@@ -12,7 +12,9 @@ TEST(Checks, UpperBoundsPassAndFail) {
   Checks c;
   c.accuracy.ate_rmse_max = 0.1;
   c.accuracy.drift_pct_max = 0.5;
-  const auto r = test::ownChecks(c, {{"ate_rmse_m", 0.05}, {"drift_pct", 0.7}}, nlohmann::json::object());
+  RunMetrics m = test::withAte(0.05);
+  m.accuracy.drift_pct = 0.7;
+  const auto r = test::ownChecks(c, m);
   ASSERT_EQ(r.size(), 2u);
   EXPECT_TRUE(r[0].passed);
   EXPECT_EQ(r[0].name, "accuracy.ate_rmse_m");
@@ -22,19 +24,20 @@ TEST(Checks, UpperBoundsPassAndFail) {
 TEST(Checks, EnuRmseBoundWithoutGnssFusionFails) {
   Checks c;
   c.accuracy.enu_rmse_max = 1.0;
-  const auto ok = test::ownChecks(c, {{"enu_rmse_m", 0.7}}, nlohmann::json::object());
+  const auto ok = test::ownChecks(c, test::withEnu(0.7));
   ASSERT_EQ(ok.size(), 1u);
   EXPECT_EQ(ok[0].name, "accuracy.enu_rmse_m");
   EXPECT_TRUE(ok[0].passed);
-  EXPECT_FALSE(test::ownChecks(c, {{"enu_rmse_m", 1.2}}, nlohmann::json::object())[0].passed);
-  EXPECT_FALSE(test::ownChecks(c, {{"enu_rmse_m", nullptr}}, nlohmann::json::object())[0].passed);
+  EXPECT_FALSE(test::ownChecks(c, test::withEnu(1.2))[0].passed);
+  EXPECT_FALSE(test::ownChecks(c, test::withEnu(std::nullopt))[0].passed);
+  EXPECT_FALSE(test::ownChecks(c, RunMetrics{})[0].passed);  // no ENU trajectory at all
 }
 
 TEST(Checks, MissingValueFails) {
   Checks c;
   c.accuracy.ate_rmse_max = 0.1;
   c.init.time_max_s = 1.5;
-  const auto r = test::ownChecks(c, {{"ate_rmse_m", nullptr}}, nlohmann::json::object());
+  const auto r = test::ownChecks(c, test::withAte(std::nullopt));
   ASSERT_EQ(r.size(), 2u);
   EXPECT_FALSE(r[0].passed);
   EXPECT_FALSE(r[1].passed);
@@ -43,49 +46,56 @@ TEST(Checks, MissingValueFails) {
 TEST(Checks, InitModeMustMatch) {
   Checks c;
   c.init.mode = "visual";
-  EXPECT_TRUE(test::ownChecks(c, {{"init_mode", "visual"}}, {})[0].passed);
-  EXPECT_FALSE(test::ownChecks(c, {{"init_mode", "stationary"}}, {})[0].passed);
-  EXPECT_FALSE(test::ownChecks(c, {{"init_mode", nullptr}}, {})[0].passed);
+  RunMetrics m;
+  m.init.mode = "visual";
+  EXPECT_TRUE(test::ownChecks(c, m)[0].passed);
+  m.init.mode = "stationary";
+  EXPECT_FALSE(test::ownChecks(c, m)[0].passed);
+  m.init.mode.reset();
+  EXPECT_FALSE(test::ownChecks(c, m)[0].passed);
 }
 
 TEST(Checks, MustBeatBaselineWithTolerance) {
   Checks c;
   c.baselines.must_beat = {"wheel_odometry", "eskf"};
   c.baselines.tolerance = 0.1;
-  const nlohmann::json base = {{"wheel_odometry", {{"ate_rmse_m", 0.2}}}};
-  const auto r = test::ownChecks(c, {{"ate_rmse_m", 0.21}}, base);
+  const BaselineTable base = {{"wheel_odometry", test::baseline(0.2)}};
+  const auto r = test::ownChecks(c, test::withAte(0.21), base);
   ASSERT_EQ(r.size(), 2u);
   EXPECT_TRUE(r[0].passed);   // 0.21 <= 0.2 * 1.1
   EXPECT_NEAR(r[0].bound.get<double>(), 0.22, 1e-12);
   EXPECT_FALSE(r[1].passed);  // eskf was not run
   c.baselines.tolerance = -0.8;  // a margin: at most 0.2x the baseline ("5x worse without")
-  const auto m = test::ownChecks(c, {{"ate_rmse_m", 0.05}}, base);
+  const auto m = test::ownChecks(c, test::withAte(0.05), base);
   EXPECT_FALSE(m[0].passed);  // 0.05 > 0.2 * 0.2
   EXPECT_NEAR(m[0].bound.get<double>(), 0.04, 1e-12);
-  EXPECT_TRUE(test::ownChecks(c, {{"ate_rmse_m", 0.039}}, base)[0].passed);
+  EXPECT_TRUE(test::ownChecks(c, test::withAte(0.039), base)[0].passed);
 }
 
 TEST(Checks, CoverageIsAlwaysCheckedLast) {
   Checks c;
   c.accuracy.ate_rmse_max = 0.1;
-  const nlohmann::json cov = {{"from_s", 1.5}, {"frames", 100}, {"frames_with_pose", 90}, {"share", 0.9}};
-  auto r = evaluateChecks(c, {{"ate_rmse_m", 0.05}, {"coverage", cov}}, nlohmann::json::object());
+  RunMetrics m = test::withAte(0.05);
+  m.coverage = {1.5, 100, 90, 0.9};
+  auto r = evaluateChecks(c, m, {});
   ASSERT_EQ(r.size(), 2u);
   EXPECT_EQ(r[1].name, "coverage");
   EXPECT_FALSE(r[1].passed);  // 0.9 < 0.95 by default
   EXPECT_NE(r[1].detail.find("90 of 100 camera frames from 1.5 s"), std::string::npos) << r[1].detail;
   c.coverage_min = 0.9;
-  EXPECT_TRUE(evaluateChecks(c, {{"ate_rmse_m", 0.05}, {"coverage", cov}}, nlohmann::json::object())[1].passed);
-  r = evaluateChecks(c, {{"ate_rmse_m", 0.05}}, nlohmann::json::object());  // no coverage measured
+  EXPECT_TRUE(evaluateChecks(c, m, {})[1].passed);
+  r = evaluateChecks(c, test::withAte(0.05), {});  // no coverage measured
   EXPECT_FALSE(r[1].passed);
 }
 
 TEST(Checks, IllPosedAlignmentIsSaidInTheAccuracyChecks) {
   Checks c;
   c.accuracy.ate_rmse_max = 0.5;
-  const auto r = test::ownChecks(c, {{"ate_rmse_m", 0.2}, {"align", "se3"}, {"alignment_ill_posed", true},
-                                     {"alignment_rotation_leverage_deg", 40.0}},
-                                 nlohmann::json::object());
+  RunMetrics m = test::withAte(0.2);
+  m.accuracy.align = "se3";
+  m.accuracy.ill_posed = true;
+  m.accuracy.rotation_leverage_deg = 40.0;
+  const auto r = test::ownChecks(c, m);
   EXPECT_TRUE(r[0].passed);
   EXPECT_NE(r[0].detail.find("ill-posed se3 alignment: a 40.0 deg rotation"), std::string::npos) << r[0].detail;
 }
@@ -94,7 +104,7 @@ TEST(Checks, RegressionBoundFollowsTheNamedCheck) {
   Checks c;
   c.accuracy.ate_rmse_max = 0.14;  // the paper's bound
   c.regression = {{"accuracy.ate_rmse_m", 0.03, "10 seeds"}, {"accuracy.drift_pct", 1.0, "typo"}};
-  const auto r = test::ownChecks(c, {{"ate_rmse_m", 0.05}}, nlohmann::json::object());
+  const auto r = test::ownChecks(c, test::withAte(0.05));
   ASSERT_EQ(r.size(), 3u);
   EXPECT_TRUE(r[0].passed);   // within the paper's bound
   EXPECT_EQ(r[1].name, "accuracy.ate_rmse_m.regression");
@@ -103,7 +113,7 @@ TEST(Checks, RegressionBoundFollowsTheNamedCheck) {
   EXPECT_FALSE(r[2].passed);  // names no check of the scenario: said, and fails
   EXPECT_NE(r[2].detail.find("no check named 'accuracy.drift_pct'"), std::string::npos) << r[2].detail;
   c.quick_run = true;  // a full-size figure does not bound the quick variant
-  EXPECT_EQ(test::ownChecks(c, {{"ate_rmse_m", 0.05}}, nlohmann::json::object()).size(), 1u);
+  EXPECT_EQ(test::ownChecks(c, test::withAte(0.05)).size(), 1u);
 }
 
 TEST(Metrics, VisualRejoinIsTheFirstSolveWithLandmarksAfterTheLastWindow) {
@@ -112,22 +122,27 @@ TEST(Metrics, VisualRejoinIsTheFirstSolveWithLandmarksAfterTheLastWindow) {
                               solve(8.0, 0),   // still blind
                               solve(8.133, 12), solve(9.0, 40)};
   const auto m = visualRejoinMetrics(ev, {{0.0, 3.0}, {5.0, 8.0}});
-  EXPECT_DOUBLE_EQ(m["fault_end_s"].get<double>(), 8.0);
-  EXPECT_NEAR(m["delay_s"].get<double>(), 0.133, 1e-9);
-  EXPECT_TRUE(visualRejoinMetrics(ev, {})["delay_s"].is_null());
+  EXPECT_DOUBLE_EQ(m.fault_end_s.value(), 8.0);
+  EXPECT_NEAR(m.delay_s.value(), 0.133, 1e-9);
+  EXPECT_FALSE(visualRejoinMetrics(ev, {}).delay_s);
   const auto never = visualRejoinMetrics(ev, {{0.0, 9.5}});
-  EXPECT_TRUE(never["delay_s"].is_null());
-  EXPECT_TRUE(never["reason"].is_string());
+  EXPECT_FALSE(never.delay_s);
+  EXPECT_FALSE(never.reason.empty());
 
   Checks c;
   c.visual_rejoin.after = "occlusion";
   c.visual_rejoin.within_s = 1.0;
-  EXPECT_TRUE(test::ownChecks(c, {{"visual_rejoin", m}}, {})[0].passed);
-  const auto r = test::ownChecks(c, {{"visual_rejoin", never}}, {});
+  RunMetrics run;
+  run.visual_rejoin = m;
+  EXPECT_TRUE(test::ownChecks(c, run)[0].passed);
+  RunMetrics blind;
+  blind.visual_rejoin = never;
+  const auto r = test::ownChecks(c, blind);
   EXPECT_FALSE(r[0].passed);  // never rejoined: fails, saying why
   EXPECT_NE(r[0].detail.find("no solve"), std::string::npos) << r[0].detail;
   c.visual_rejoin.within_s = 0.1;
-  EXPECT_FALSE(test::ownChecks(c, {{"visual_rejoin", m}}, {})[0].passed);
+  EXPECT_FALSE(test::ownChecks(c, run)[0].passed);
+  EXPECT_FALSE(test::ownChecks(c, RunMetrics{})[0].passed);  // not evaluated: fails
 }
 
 TEST(Metrics, PercentileInterpolates) {
@@ -141,9 +156,9 @@ TEST(Metrics, InitFromFirstInitializedEvent) {
   std::vector<Event> ev{{toNs(0.5), "keyframe"}, Event::of(toNs(1.25), ev::Initialized{"visual", 1.25}),
                         Event::of(toNs(9.0), ev::Initialized{"stationary", 0.5})};
   const auto m = initMetrics(ev);
-  EXPECT_EQ(m["init_mode"], "visual");
-  EXPECT_DOUBLE_EQ(m["init_time_s"].get<double>(), 1.25);
-  EXPECT_TRUE(initMetrics({})["init_mode"].is_null());
+  EXPECT_EQ(m.mode.value(), "visual");
+  EXPECT_DOUBLE_EQ(m.time_s.value(), 1.25);
+  EXPECT_FALSE(initMetrics({}).mode);
 }
 
 }  // namespace

@@ -86,9 +86,10 @@ TEST(DetectionEvents, NoTruthIsNotMeasured) {
   spec.recall_min = 0.9;
   spec.event_recall_min = 0.9;
   c.detections.push_back(spec);
-  const nlohmann::json m = {{"detections", {{spec.key(), r.toJson()}}}};
+  RunMetrics m;
+  m.detections[spec.key()] = r;
   int seen = 0;
-  for (const auto& chk : test::ownChecks(c, m, nlohmann::json::object())) {
+  for (const auto& chk : test::ownChecks(c, m)) {
     if (chk.name.rfind("detect.", 0) != 0) continue;
     ++seen;
     EXPECT_FALSE(chk.passed) << chk.name;

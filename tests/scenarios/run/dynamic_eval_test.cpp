@@ -104,9 +104,13 @@ TEST(DynamicEval, ChecksPassFailAndNull) {
   DynamicFeaturesCheck c;
   c.people_removed_min = 0.8;
   c.static_removed_max = 0.1;
-  nlohmann::json m;
-  m["dynamic"] = {{"people_removed_share", 0.85}, {"static_removed_share", 0.2},
-                  {"tracks", {{"people", {{"removed", 17}, {"in_solve", 20}}}, {"static", {{"removed", 2}, {"in_solve", 10}}}}}};
+  DynamicFigures m;
+  m.people_removed_share = 0.85;
+  m.static_removed_share = 0.2;
+  m.people_removed = 17;
+  m.people_in_solve = 20;
+  m.static_removed = 2;
+  m.static_in_solve = 10;
   std::vector<CheckResult> out;
   dynamicFeatureChecks(c, m, out);
   ASSERT_EQ(out.size(), 2u);
@@ -114,18 +118,20 @@ TEST(DynamicEval, ChecksPassFailAndNull) {
   EXPECT_TRUE(out[0].passed) << out[0].detail;
   EXPECT_NE(out[0].detail.find("17 of 20"), std::string::npos) << out[0].detail;
   EXPECT_FALSE(out[1].passed) << out[1].detail;
-  m["dynamic"]["people_removed_share"] = nullptr;
+  m.people_removed_share.reset();
   out.clear();
   dynamicFeatureChecks(c, m, out);
   EXPECT_FALSE(out[0].passed);
   EXPECT_NE(out[0].detail.find("not measured"), std::string::npos) << out[0].detail;
   out.clear();
-  dynamicFeatureChecks(c, nlohmann::json::object(), out);  // not evaluated at all
+  dynamicFeatureChecks(c, std::nullopt, out);  // not evaluated at all
   ASSERT_EQ(out.size(), 2u);
   EXPECT_FALSE(out[0].passed);
   EXPECT_FALSE(out[1].passed);
   out.clear();
-  dynamicFeatureChecks(c, {{"dynamic", {{"error", "no walker masks"}, {"people_removed_share", nullptr}}}}, out);
+  DynamicFigures blocked;
+  blocked.error = "no walker masks";
+  dynamicFeatureChecks(c, blocked, out);
   EXPECT_NE(out[0].detail.find("no walker masks"), std::string::npos) << out[0].detail;
 }
 

@@ -63,11 +63,18 @@ TEST(GnssChecks, UnknownKeyAndOutOfRangeAreFileLineErrors) {
   std::remove(path.c_str());
 }
 
-nlohmann::json gnssMetricsJson(double gated, double nlos) {
-  return {{"enu_rmse_m", 0.8},
-          {"gnss", {{"lowspeed_gated_share", gated}, {"lowspeed", {{"slow_gated", 19}, {"slow_epochs", 20}}},
-                    {"nlos_rejected_share", nlos}, {"nlos", {{"rejected", 7}, {"sat_epochs", 10}}},
-                    {"enu_drift", {{"h_drift_pct", 0.5}, {"baselines", {{"no_gnss", {{"h_drift_pct", 0.7}}}}}}}}}};
+RunMetrics gnssFigures(Measured gated, Measured nlos) {
+  RunMetrics m = test::withEnu(0.8);
+  GnssFigures& g = m.gnss.emplace();
+  g.lowspeed.lowspeed_gated_share = gated;
+  g.lowspeed.slow_gated = 19;
+  g.lowspeed.slow_epochs = 20;
+  g.nlos.nlos_rejected_share = nlos;
+  g.nlos.rejected = 7;
+  g.nlos.sat_epochs = 10;
+  g.enu_drift.estimator = 0.5;
+  g.enu_drift.baselines["no_gnss"] = 0.7;
+  return m;
 }
 
 TEST(GnssChecks, SharesAndComparisonsPassAndFail) {
@@ -76,8 +83,8 @@ TEST(GnssChecks, SharesAndComparisonsPassAndFail) {
   c.gnss.nlos_rejected_min = 0.8;
   c.gnss.enu_must_beat = {"spp"};
   c.gnss.drift_must_beat = {"no_gnss"};
-  const nlohmann::json base = {{"spp", {{"enu", {{"ate_rmse_m", 4.0}}}}}};
-  const auto r = test::ownChecks(c, gnssMetricsJson(0.95, 0.7), base);
+  const BaselineTable base = {{"spp", test::baseline(std::nullopt, 4.0)}};
+  const auto r = test::ownChecks(c, gnssFigures(0.95, 0.7), base);
   ASSERT_EQ(r.size(), 4u);
   EXPECT_EQ(r[0].name, "gnss.lowspeed_gated_share");
   EXPECT_TRUE(r[0].passed);
@@ -89,9 +96,9 @@ TEST(GnssChecks, SharesAndComparisonsPassAndFail) {
   EXPECT_EQ(r[3].name, "gnss.drift_beats.no_gnss");
   EXPECT_TRUE(r[3].passed);
   EXPECT_DOUBLE_EQ(r[3].bound.get<double>(), 0.7);
-  auto worse = gnssMetricsJson(0.9, 0.9);
-  worse["gnss"]["enu_drift"]["h_drift_pct"] = 0.8;
-  const auto w = test::ownChecks(c, worse, nlohmann::json::object());
+  auto worse = gnssFigures(0.9, 0.9);
+  worse.gnss->enu_drift.estimator = 0.8;
+  const auto w = test::ownChecks(c, worse);
   EXPECT_FALSE(w[0].passed);  // 0.9 < 0.95
   EXPECT_TRUE(w[1].passed);
   EXPECT_FALSE(w[2].passed);  // spp did not run
@@ -102,22 +109,26 @@ TEST(GnssChecks, SharesAndComparisonsPassAndFail) {
 TEST(GnssChecks, FastGatedShareIsAnUpperBound) {
   Checks c;
   c.gnss.fast_gated_max = 0.05;
-  nlohmann::json m = {{"gnss", {{"fast_gated_share", 0.1}, {"lowspeed", {{"fast_gated", 2}, {"fast_epochs", 20}}}}}};
-  const auto r = test::ownChecks(c, m, nlohmann::json::object());
+  RunMetrics m;
+  GnssFigures& g = m.gnss.emplace();
+  g.lowspeed.fast_gated_share = 0.1;
+  g.lowspeed.fast_gated = 2;
+  g.lowspeed.fast_epochs = 20;
+  const auto r = test::ownChecks(c, m);
   ASSERT_EQ(r.size(), 1u);
   EXPECT_FALSE(r[0].passed);
   EXPECT_NE(r[0].detail.find("2 of 20 faster epochs"), std::string::npos) << r[0].detail;
-  m["gnss"]["fast_gated_share"] = 0.0;
-  EXPECT_TRUE(test::ownChecks(c, m, nlohmann::json::object())[0].passed);
+  g.lowspeed.fast_gated_share = 0.0;
+  EXPECT_TRUE(test::ownChecks(c, m)[0].passed);
 }
 
 TEST(GnssChecks, EnuMustBeatUsesAVariantsEnuTrajectory) {
   Checks c;
   c.gnss.enu_must_beat = {"no_lowspeed_gating"};
   // The variant's own entry holds its local trajectory (ENU meaningless); "<name>_enu" its ENU one.
-  const nlohmann::json base = {{"no_lowspeed_gating", {{"enu", {{"ate_rmse_m", 50.0}}}}},
-                               {"no_lowspeed_gating_enu", {{"enu", {{"ate_rmse_m", 0.7}}}}}};
-  const auto r = test::ownChecks(c, {{"enu_rmse_m", 0.8}}, base);
+  const BaselineTable base = {{"no_lowspeed_gating", test::baseline(0.1, 50.0)},
+                              {"no_lowspeed_gating_enu", test::baseline(std::nullopt, 0.7)}};
+  const auto r = test::ownChecks(c, test::withEnu(0.8), base);
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(r[0].name, "gnss.enu_beats.no_lowspeed_gating");
   EXPECT_FALSE(r[0].passed);  // 0.8 >= 0.7
@@ -129,17 +140,15 @@ TEST(GnssChecks, NotMeasurableFailsWithDetail) {
   c.gnss.lowspeed_gated_min = 0.95;
   c.gnss.nlos_rejected_min = 0.8;
   c.gnss.drift_must_beat = {"no_gnss"};
-  nlohmann::json m = gnssMetricsJson(0, 0);
-  m["gnss"]["lowspeed_gated_share"] = nullptr;
-  m["gnss"]["nlos_rejected_share"] = nullptr;
-  m["gnss"]["nlos"] = {{"error", "no GNSS truth log"}};
-  m["gnss"]["enu_drift"]["h_drift_pct"] = nullptr;
-  const auto r = test::ownChecks(c, m, nlohmann::json::object());
+  RunMetrics m = gnssFigures(std::nullopt, std::nullopt);
+  m.gnss->nlos.error = "no GNSS truth log";
+  m.gnss->enu_drift.estimator.reset();
+  const auto r = test::ownChecks(c, m);
   ASSERT_EQ(r.size(), 3u);
   for (const auto& x : r) EXPECT_FALSE(x.passed) << x.name;
   EXPECT_NE(r[0].detail.find("not measurable"), std::string::npos) << r[0].detail;
   EXPECT_NE(r[1].detail.find("no GNSS truth log"), std::string::npos) << r[1].detail;
-  const auto none = test::ownChecks(c, {{"ate_rmse_m", 0.1}}, nlohmann::json::object());  // GNSS off
+  const auto none = test::ownChecks(c, test::withAte(0.1));  // GNSS off
   ASSERT_EQ(none.size(), 3u);
   EXPECT_FALSE(none[0].passed);
   EXPECT_NE(none[0].detail.find("GNSS off"), std::string::npos) << none[0].detail;
@@ -164,14 +173,16 @@ TEST(GnssChecks, GrowthWindowIsParsedAndCompared) {
   c.gnss.growth_t0_s = 2;
   c.gnss.growth_t1_s = 8;
   c.gnss.growth_must_beat = {"no_gnss"};
-  nlohmann::json m = {{"gnss", {{"growth", {{"estimator", {{"growth_m", 1.2}}},
-                                            {"baselines", {{"no_gnss", {{"growth_m", 2.2}}}}}}}}}};
-  auto r = test::ownChecks(c, m, nlohmann::json::object());
+  RunMetrics m;
+  CompareFigures& growth = m.gnss.emplace().growth.emplace();
+  growth.estimator = 1.2;
+  growth.baselines["no_gnss"] = 2.2;
+  auto r = test::ownChecks(c, m);
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(r[0].name, "gnss.growth_beats.no_gnss");
   EXPECT_TRUE(r[0].passed) << r[0].detail;
-  m["gnss"]["growth"]["estimator"]["growth_m"] = 2.5;
-  EXPECT_FALSE(test::ownChecks(c, m, nlohmann::json::object())[0].passed);
+  growth.estimator = 2.5;
+  EXPECT_FALSE(test::ownChecks(c, m)[0].passed);
 }
 
 }  // namespace

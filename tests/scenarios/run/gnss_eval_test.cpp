@@ -43,19 +43,19 @@ TEST(GnssEval, LowSpeedShareCountsOnlyRunningEpochs) {
                         epoch(9, "lowspeed", 0),                                                 // fast, gated
                         Event::of(toNs(5.5), ev::GnssSatelliteRejected{"G", 3, "elevation", 5.0, 0.0})};
   const auto m = lowSpeedGatingMetrics(ev, truth, 0.3);
-  EXPECT_NEAR(m["lowspeed_gated_share"].get<double>(), 2.0 / 3.0, 1e-12);
-  EXPECT_NEAR(m["fast_gated_share"].get<double>(), 0.5, 1e-12);
-  EXPECT_EQ(m["lowspeed"]["slow_epochs"], 3);
-  EXPECT_EQ(m["lowspeed"]["slow_with_pseudoranges_used"], 1);
-  EXPECT_EQ(m["lowspeed"]["epochs_total"], 6);
-  EXPECT_EQ(m["lowspeed"]["slow_epochs_before_init"], 0);  // t = 1 s is fast
+  EXPECT_NEAR(m.lowspeed_gated_share.value(), 2.0 / 3.0, 1e-12);
+  EXPECT_NEAR(m.fast_gated_share.value(), 0.5, 1e-12);
+  EXPECT_EQ(m.slow_epochs, 3);
+  EXPECT_EQ(m.slow_with_pseudoranges_used, 1);
+  EXPECT_EQ(m.epochs_total, 6);
+  EXPECT_EQ(m.slow_epochs_before_init, 0);  // t = 1 s is fast
 }
 
 TEST(GnssEval, LowSpeedShareIsNullWithoutSlowEpochs) {
   const auto truth = lineTruth(3, stopGo);
   const auto m = lowSpeedGatingMetrics({epoch(1, "none", 6), epoch(2, "not_initialized", 0)}, truth, 0.3);
-  EXPECT_TRUE(m["lowspeed_gated_share"].is_null());
-  EXPECT_EQ(m["lowspeed"]["fast_epochs"], 1);
+  EXPECT_FALSE(m.lowspeed_gated_share);
+  EXPECT_EQ(m.fast_epochs, 1);
 }
 
 sim::GnssSatTruth sat(int prn, sim::SignalPath path, bool tracked = true) {
@@ -86,17 +86,17 @@ TEST(GnssEval, NlosShareFromTruthAndRejections) {
                               rejected(2, "E", 1, "residual"),  // another system's PRN 1
                               rejected(3, "G", 1, "residual")};
   const auto m = nlosRejectionMetrics(ev, &log);
-  EXPECT_NEAR(m["nlos_rejected_share"].get<double>(), 3.0 / 4.0, 1e-12);  // t = 3 s skipped (lowspeed)
-  EXPECT_NEAR(m["los_rejected_share"].get<double>(), 0.5, 1e-12);
-  EXPECT_EQ(m["nlos"]["sat_epochs"], 4);
-  EXPECT_EQ(m["nlos"]["rejected_by_reason"]["residual"], 2);
-  EXPECT_EQ(m["nlos"]["epochs_skipped"]["lowspeed"], 1);
+  EXPECT_NEAR(m.nlos_rejected_share.value(), 3.0 / 4.0, 1e-12);  // t = 3 s skipped (lowspeed)
+  EXPECT_NEAR(m.los_rejected_share.value(), 0.5, 1e-12);
+  EXPECT_EQ(m.sat_epochs, 4);
+  EXPECT_EQ(m.detail["rejected_by_reason"]["residual"], 2);
+  EXPECT_EQ(m.detail["epochs_skipped"]["lowspeed"], 1);
 }
 
 TEST(GnssEval, NlosShareNullWithoutTruthLog) {
   const auto m = nlosRejectionMetrics({epoch(1, "none", 3)}, nullptr);
-  EXPECT_TRUE(m["nlos_rejected_share"].is_null());
-  EXPECT_TRUE(m["nlos"].contains("error"));
+  EXPECT_FALSE(m.nlos_rejected_share);
+  EXPECT_FALSE(m.error.empty());
 }
 
 TEST(GnssEval, DriftPlacesLocalByFirstPoseOnly) {
@@ -111,20 +111,20 @@ TEST(GnssEval, DriftPlacesLocalByFirstPoseOnly) {
     local.push_back({t, Pose(q.conjugate(), q.conjugate() * Eigen::Vector3d(1.02 * t - 0.02, 0, 0) +
                                                 Eigen::Vector3d(7, 3, 0))});
   const auto m = enuDriftMetrics(truth, enu, {{"no_gnss", local}});
-  EXPECT_NEAR(m["span_s"][0].get<double>(), 5.0, 1e-9);
-  EXPECT_NEAR(m["distance_m"].get<double>(), 15.0, 1e-6);
-  EXPECT_NEAR(m["estimator"]["h_rmse_m"].get<double>(), 0.5, 1e-9);
-  const auto& b = m["baselines"]["no_gnss"];
+  EXPECT_NEAR(m.detail["span_s"][0].get<double>(), 5.0, 1e-9);
+  EXPECT_NEAR(m.detail["distance_m"].get<double>(), 15.0, 1e-6);
+  EXPECT_NEAR(m.detail["estimator"]["h_rmse_m"].get<double>(), 0.5, 1e-9);
+  const auto& b = m.detail["baselines"]["no_gnss"];
   EXPECT_NEAR(b["h_final_m"].get<double>(), 0.02 * 19, 1e-6);  // 2 % of the 19 m from its first pose
-  EXPECT_NEAR(m["h_drift_pct"].get<double>(), 100 * 0.5 / 15, 1e-9);
-  EXPECT_LT(b["h_drift_pct"].get<double>(), m["h_drift_pct"].get<double>());  // short run: local wins
+  EXPECT_NEAR(m.estimator.value(), 100 * 0.5 / 15, 1e-9);
+  EXPECT_LT(m.baselines.at("no_gnss").value(), m.estimator.value());  // short run: local wins
 }
 
 TEST(GnssEval, DriftWithoutEnuTrajectoryIsNull) {
   const auto truth = lineTruth(5, [](double) { return 1.0; });
   const auto m = enuDriftMetrics(truth, {}, {});
-  EXPECT_TRUE(m["h_drift_pct"].is_null());
-  EXPECT_TRUE(m.contains("error"));
+  EXPECT_FALSE(m.estimator);
+  EXPECT_TRUE(m.detail.contains("error"));
 }
 
 TEST(GnssEval, GrowthPlacesEveryTrajectoryAtTheWindowStart) {
@@ -139,16 +139,16 @@ TEST(GnssEval, GrowthPlacesEveryTrajectoryAtTheWindowStart) {
     local.push_back({t, Pose(q.conjugate(), q.conjugate() * Eigen::Vector3d(1.03 * t, 0, 0) + Eigen::Vector3d(7, 3, 0))});
   const auto m = errorGrowthMetrics(truth, enu, {{"no_gnss", local}}, 10.0, 20.0);
   // The estimator is placed like the baseline: zero error at the start, 0.05 m/s over 10 s.
-  EXPECT_NEAR(m["estimator"]["h_error_start_m"].get<double>(), 0.0, 1e-9);
-  EXPECT_NEAR(m["estimator"]["growth_m"].get<double>(), 0.5, 1e-9);
-  EXPECT_NEAR(m["estimator"]["as_is"]["h_error_start_m"].get<double>(), 0.2, 1e-9);
-  EXPECT_NEAR(m["estimator"]["as_is"]["h_error_end_m"].get<double>(), 0.7, 1e-9);
-  const auto& b = m["baselines"]["no_gnss"];
+  EXPECT_NEAR(m.detail["estimator"]["h_error_start_m"].get<double>(), 0.0, 1e-9);
+  EXPECT_NEAR(m.estimator.value(), 0.5, 1e-9);
+  EXPECT_NEAR(m.detail["estimator"]["as_is"]["h_error_start_m"].get<double>(), 0.2, 1e-9);
+  EXPECT_NEAR(m.detail["estimator"]["as_is"]["h_error_end_m"].get<double>(), 0.7, 1e-9);
+  const auto& b = m.detail["baselines"]["no_gnss"];
   EXPECT_NEAR(b["h_error_start_m"].get<double>(), 0.0, 1e-9);         // placed at 10 s
   EXPECT_NEAR(b["growth_m"].get<double>(), 0.03 * 10, 1e-6);          // 3 % of the 10 m driven
   const auto none = errorGrowthMetrics(truth, enu, {{"no_gnss", local}}, 40.0, 50.0);
-  EXPECT_TRUE(none["estimator"]["growth_m"].is_null());
-  EXPECT_TRUE(none["baselines"]["no_gnss"]["growth_m"].is_null());
+  EXPECT_FALSE(none.estimator);
+  EXPECT_FALSE(none.baselines.at("no_gnss"));
 }
 
 }  // namespace

@@ -47,13 +47,15 @@ GnssCheck bounds() {
 
 /// The outage checks by name: [0] degraded_within_s, [1] recovered_within_s, [2]
 /// degraded_not_early, [3] recovered_not_early, [4] degraded_false_events.
-std::vector<CheckResult> check(const nlohmann::json& outage) {
+std::vector<CheckResult> check(const OutageFigures& outage) {
   Checks cs;
   cs.gnss = bounds();
-  nlohmann::json m = {{"gnss", {{"outage", outage}}}};
+  RunMetrics m;
+  m.gnss = GnssFigures{};
+  m.gnss->outage = outage;
   const char* order[] = {"gnss.degraded_within_s", "gnss.recovered_within_s", "gnss.degraded_not_early",
                          "gnss.recovered_not_early", "gnss.degraded_false_events"};
-  const auto all = test::ownChecks(cs, m, nlohmann::json::object());
+  const auto all = test::ownChecks(cs, m);
   std::vector<CheckResult> out;
   for (const char* name : order)
     for (const auto& r : all)
@@ -66,10 +68,10 @@ TEST(GnssOutage, DelaysFromTheTruthEpochs) {
   const auto log = log1Hz(60, 20, 40, 1);  // outage epochs 20..39, back at 40
   const auto m = outageEventMetrics({ev(3, "gnss_recovered"), ev(21.5, "gnss_degraded"), ev(43, "gnss_recovered")},
                                     &log, kTruth);
-  EXPECT_NEAR(m["entry_delay_max_s"].get<double>(), 1.5, 1e-9);
-  EXPECT_NEAR(m["exit_delay_max_s"].get<double>(), 3.0, 1e-9);
-  EXPECT_EQ(m["counts"]["graded"], 1);
-  EXPECT_EQ(m["counts"]["degraded_outside_outages"], 0);
+  EXPECT_NEAR(m.toJson()["entry_delay_max_s"].get<double>(), 1.5, 1e-9);
+  EXPECT_NEAR(m.toJson()["exit_delay_max_s"].get<double>(), 3.0, 1e-9);
+  EXPECT_EQ(m.toJson()["counts"]["graded"], 1);
+  EXPECT_EQ(m.toJson()["counts"]["degraded_outside_outages"], 0);
   const auto r = check(m);
   ASSERT_EQ(r.size(), 5u);
   for (const auto& c : r) EXPECT_TRUE(c.passed) << c.name << ": " << c.detail;
@@ -121,7 +123,7 @@ TEST(GnssOutage, LateOrMissingEventsFail) {
 TEST(GnssOutage, OutageToTheRunEndLeavesRecoveryUnmeasured) {
   const auto log = log1Hz(30, 20, 40, 0);  // the run ends inside the outage
   const auto m = outageEventMetrics({ev(21, "gnss_degraded")}, &log, kTruth);
-  EXPECT_EQ(m["counts"]["open_at_run_end"], 1);
+  EXPECT_EQ(m.toJson()["counts"]["open_at_run_end"], 1);
   const auto r = check(m);
   EXPECT_TRUE(r[0].passed);
   EXPECT_FALSE(r[1].passed);  // a recovery check that cannot be measured does not pass
@@ -131,10 +133,10 @@ TEST(GnssOutage, OutageToTheRunEndLeavesRecoveryUnmeasured) {
 TEST(GnssOutage, ShortDipsAreNotGradedAndStrayEventsCounted) {
   const auto log = log1Hz(60, 10, 12, 0);  // a 2 s dip
   const auto m = outageEventMetrics({ev(30, "gnss_degraded"), ev(31, "gnss_recovered")}, &log, kTruth);
-  EXPECT_EQ(m["counts"]["graded"], 0);
-  EXPECT_EQ(m["counts"]["shorter_than_min"], 1);
-  EXPECT_EQ(m["counts"]["degraded_outside_outages"], 1);
-  EXPECT_TRUE(m["entry_delay_max_s"].is_null());
+  EXPECT_EQ(m.toJson()["counts"]["graded"], 0);
+  EXPECT_EQ(m.toJson()["counts"]["shorter_than_min"], 1);
+  EXPECT_EQ(m.toJson()["counts"]["degraded_outside_outages"], 1);
+  EXPECT_TRUE(m.toJson()["entry_delay_max_s"].is_null());
 }
 
 TEST(GnssOutage, SatellitesBelowTheElevationBoundDoNotCount) {
@@ -143,18 +145,18 @@ TEST(GnssOutage, SatellitesBelowTheElevationBoundDoNotCount) {
     for (std::size_t k = 0; k < ep.sats.size(); ++k) ep.sats[k].el_rad = k < 5 ? 0.1 : 0.5;  // 5.7 / 28.6 deg
   // At 10 deg only 3 of the 8 outside the outage count: one outage over the whole run.
   const auto m = outageEventMetrics({ev(1, "gnss_degraded")}, &log, OutageTruth{3, 10.0, 3.0});
-  ASSERT_EQ(m["outages"].size(), 1u);
-  EXPECT_DOUBLE_EQ(m["outages"][0]["start_s"].get<double>(), 0.0);
-  EXPECT_EQ(m["counts"]["open_at_run_end"], 1);
+  ASSERT_EQ(m.toJson()["outages"].size(), 1u);
+  EXPECT_DOUBLE_EQ(m.toJson()["outages"][0]["start_s"].get<double>(), 0.0);
+  EXPECT_EQ(m.toJson()["counts"]["open_at_run_end"], 1);
   // At 5 deg all count again: the outage is 20..39 s only.
   const auto m5 = outageEventMetrics({ev(21, "gnss_degraded")}, &log, OutageTruth{3, 5.0, 3.0});
-  ASSERT_EQ(m5["outages"].size(), 1u);
-  EXPECT_DOUBLE_EQ(m5["outages"][0]["start_s"].get<double>(), 20.0);
+  ASSERT_EQ(m5.toJson()["outages"].size(), 1u);
+  EXPECT_DOUBLE_EQ(m5.toJson()["outages"][0]["start_s"].get<double>(), 20.0);
 }
 
 TEST(GnssOutage, NoTruthLogIsAnError) {
   const auto m = outageEventMetrics({}, nullptr, kTruth);
-  EXPECT_TRUE(m.contains("error"));
+  EXPECT_FALSE(m.error.empty());
   const auto r = check(m);
   EXPECT_FALSE(r[0].passed);
   EXPECT_NE(r[0].detail.find("no GNSS truth log"), std::string::npos) << r[0].detail;
