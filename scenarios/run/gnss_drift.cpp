@@ -66,19 +66,28 @@ bool errorsAt(const std::vector<StampedPose>& truth, const std::vector<StampedPo
   return a != traj.end() && b != traj.rend() && a->t < b->t && err(*a, e0) && err(*b, e1);
 }
 
-/// A figure computed into a detail block, read back as the typed value it is.
-Measured measured(const nlohmann::json& v) { return v.is_number() ? Measured(v.get<double>()) : Measured(); }
-
-void addDriftPct(nlohmann::json& j, double distance_m) {
-  j["h_drift_pct"] = j["h_rmse_m"].is_number() && distance_m > 0
-                         ? nlohmann::json(100.0 * j["h_rmse_m"].get<double>() / distance_m)
-                         : nlohmann::json();
+Measured driftPct(const HorizontalErrors& h, double distance_m) {
+  return h.rmse_m && distance_m > 0 ? Measured(100.0 * *h.rmse_m / distance_m) : Measured();
 }
+
+nlohmann::json toJson(const HorizontalErrors& h, const Measured& drift_pct) {
+  return {{"h_rmse_m", gf::toJson(h.rmse_m)}, {"h_final_m", gf::toJson(h.final_m)}, {"poses", h.poses},
+          {"h_drift_pct", gf::toJson(drift_pct)}};
+}
+
+/// Error growth of one placed trajectory over [t0, t1].
+struct Growth {
+  Measured start_m, end_m, growth_m;
+  nlohmann::json toJson() const {
+    if (!growth_m) return {{"growth_m", nullptr}, {"error", "no poses across the window"}};
+    return {{"h_error_start_m", *start_m}, {"h_error_end_m", *end_m}, {"growth_m", *growth_m}};
+  }
+};
 
 }  // namespace
 
-nlohmann::json horizontalErrors(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& traj,
-                                double t0, double t1, double yaw_rad, const Eigen::Vector3d& offset) {
+HorizontalErrors horizontalErrors(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& traj,
+                                  double t0, double t1, double yaw_rad, const Eigen::Vector3d& offset) {
   const Eigen::Matrix3d R = rotZ(yaw_rad);
   double sq = 0, last = 0;
   int n = 0;
@@ -89,8 +98,8 @@ nlohmann::json horizontalErrors(const std::vector<StampedPose>& truth, const std
     sq += last * last;
     ++n;
   }
-  if (n == 0) return {{"h_rmse_m", nullptr}, {"h_final_m", nullptr}, {"poses", 0}};
-  return {{"h_rmse_m", std::sqrt(sq / n)}, {"h_final_m", last}, {"poses", n}};
+  if (n == 0) return {};
+  return {std::sqrt(sq / n), last, n};
 }
 
 CompareFigures enuDriftMetrics(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& est_enu,
@@ -108,21 +117,22 @@ CompareFigures enuDriftMetrics(const std::vector<StampedPose>& truth, const std:
   const double dist = t1 > t0 ? truthDistance(truth, t0, t1) : 0.0;
   out["span_s"] = {t0, t1};
   out["distance_m"] = dist;
-  out["estimator"] = horizontalErrors(truth, est_enu, t0, t1, 0.0, Eigen::Vector3d::Zero());
-  addDriftPct(out["estimator"], dist);
-  out["h_drift_pct"] = out["estimator"]["h_drift_pct"];
+  const HorizontalErrors est = horizontalErrors(truth, est_enu, t0, t1, 0.0, Eigen::Vector3d::Zero());
+  f.estimator = driftPct(est, dist);
+  out["estimator"] = toJson(est, f.estimator);
+  out["h_drift_pct"] = gf::toJson(f.estimator);
   out["baselines"] = nlohmann::json::object();
   for (const auto& [name, traj] : locals) {
     const Placement p = firstPosePlacement(truth, traj);
-    nlohmann::json b = p.ok ? horizontalErrors(truth, traj, t0, t1, p.yaw, p.offset)
-                            : nlohmann::json{{"h_rmse_m", nullptr}, {"error", "empty or outside the truth"}};
+    const HorizontalErrors h = p.ok ? horizontalErrors(truth, traj, t0, t1, p.yaw, p.offset) : HorizontalErrors{};
+    const Measured drift = driftPct(h, dist);
+    nlohmann::json b = toJson(h, drift);
+    if (!p.ok) b["error"] = "empty or outside the truth";
     b["placement"] = "first pose: truth position and yaw at its first stamp";
     if (p.ok) b["placed_at_s"] = traj.front().t;
-    addDriftPct(b, dist);
     out["baselines"][name] = b;
-    f.baselines[name] = measured(b["h_drift_pct"]);
+    f.baselines[name] = drift;
   }
-  f.estimator = measured(out["h_drift_pct"]);
   return f;
 }
 
@@ -133,24 +143,25 @@ CompareFigures errorGrowthMetrics(const std::vector<StampedPose>& truth, const s
   out = {{"window_s", {t0, t1}}, {"baselines", nlohmann::json::object()}};
   const auto one = [&](const std::vector<StampedPose>& traj, const Placement& p) {
     double e0 = 0, e1 = 0;
-    if (!p.ok || !errorsAt(truth, traj, t0, t1, p, &e0, &e1))
-      return nlohmann::json{{"growth_m", nullptr}, {"error", "no poses across the window"}};
-    return nlohmann::json{{"h_error_start_m", e0}, {"h_error_end_m", e1}, {"growth_m", e1 - e0}};
+    if (!p.ok || !errorsAt(truth, traj, t0, t1, p, &e0, &e1)) return Growth{};
+    return Growth{e0, e1, e1 - e0};
   };
   // The estimator is placed like the baselines (truth position and yaw at the window start), so
   // its growth and theirs start from the same zero error; its error as it is comes beside it.
   Placement enu;
   enu.ok = true;  // already in ENU
-  out["estimator"] = one(est_enu, placementAt(truth, est_enu, t0));
+  const Growth est = one(est_enu, placementAt(truth, est_enu, t0));
+  f.estimator = est.growth_m;
+  out["estimator"] = est.toJson();
   out["estimator"]["placement"] = "truth position and yaw at the window start";
-  out["estimator"]["as_is"] = one(est_enu, enu);
+  out["estimator"]["as_is"] = one(est_enu, enu).toJson();
   for (const auto& [name, traj] : locals) {
-    nlohmann::json b = one(traj, placementAt(truth, traj, t0));
+    const Growth g = one(traj, placementAt(truth, traj, t0));
+    nlohmann::json b = g.toJson();
     b["placement"] = "truth position and yaw at the window start";
     out["baselines"][name] = b;
-    f.baselines[name] = measured(b["growth_m"]);
+    f.baselines[name] = g.growth_m;
   }
-  f.estimator = measured(out["estimator"]["growth_m"]);
   return f;
 }
 

@@ -44,10 +44,13 @@ LowSpeedFigures lowSpeedGatingMetrics(const std::vector<Event>& events, const st
 NlosFigures nlosRejectionMetrics(const std::vector<Event>& events, const sim::GnssTruthLog* log);
 
 /// Horizontal errors of one trajectory against the truth at its stamps in [t0, t1] (s), after
-/// mapping each position through p -> Rz(yaw) p + offset: {"h_rmse_m", "h_final_m", "poses"}
-/// (null values without a pose in the span).
-nlohmann::json horizontalErrors(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& traj,
-                                double t0, double t1, double yaw_rad, const Eigen::Vector3d& offset);
+/// mapping each position through p -> Rz(yaw) p + offset (empty values without a pose in the span).
+struct HorizontalErrors {
+  Measured rmse_m, final_m;
+  int poses = 0;
+};
+HorizontalErrors horizontalErrors(const std::vector<StampedPose>& truth, const std::vector<StampedPose>& traj,
+                                  double t0, double t1, double yaw_rad, const Eigen::Vector3d& offset);
 
 /// ENU drift comparison: the span is where the estimate's ENU trajectory, every named local
 /// trajectory and the truth overlap; the locals are placed by their first pose (position + yaw
