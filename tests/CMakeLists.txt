@@ -58,12 +58,12 @@ foreach(f ${GF_SCENARIO_FILES})
     set(full_label scenario)
   else()
     add_test(NAME scenario.${sname}.quick
-             COMMAND groundfusion run ${f} --quick --quiet --out ${CMAKE_BINARY_DIR}/runs/${sname}-quick)
+             COMMAND groundfusion run ${f} --quick --quiet --require-all --out ${CMAKE_BINARY_DIR}/runs/${sname}-quick)
     set_tests_properties(scenario.${sname}.quick PROPERTIES LABELS scenario TIMEOUT 1200
                          ENVIRONMENT "GF_DATA_DIR=${CMAKE_SOURCE_DIR}")
   endif()
   add_test(NAME scenario.${sname}.full
-           COMMAND groundfusion run ${f} --quiet --out ${CMAKE_BINARY_DIR}/runs/${sname})
+           COMMAND groundfusion run ${f} --quiet --require-all --out ${CMAKE_BINARY_DIR}/runs/${sname})
   set_tests_properties(scenario.${sname}.full PROPERTIES LABELS ${full_label} TIMEOUT 3600
                        ENVIRONMENT "GF_DATA_DIR=${CMAKE_SOURCE_DIR}")
 endforeach()

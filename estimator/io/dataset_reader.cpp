@@ -132,6 +132,7 @@ void DatasetReader::readFaults() {
   const fs::path path = fs::path(dir_) / dataset::kFaultsFile;
   std::ifstream in(path);
   if (!in) return;
+  has_faults_ = true;
   int line = 0;
   for (std::string s; std::getline(in, s);) {
     ++line;

@@ -46,6 +46,8 @@ class DatasetReader {
   const nlohmann::json& manifest() const { return manifest_; }
   /// Faults recorded in faults.jsonl (empty when the file is absent).
   const std::vector<DatasetFault>& faults() const { return faults_; }
+  /// Whether the dataset has faults.jsonl (an absent file: the fault timeline is unknown).
+  bool hasFaultTimeline() const { return has_faults_; }
   /// Path of groundtruth.tum (body frame T_w_b; read it with gf::readTum), "" when absent.
   std::string groundTruthPath() const;
   /// Path of the segmentation image of the frame at t_ns, "" when none was recorded.
@@ -75,6 +77,7 @@ class DatasetReader {
   std::vector<FrameRef> frames_;
   std::vector<GnssEpoch> gnss_;  // gnss/epochs.csv (format version 2)
   std::vector<DatasetFault> faults_;
+  bool has_faults_ = false;
   std::size_t i_imu_ = 0, i_wheel_ = 0, i_frame_ = 0, i_gnss_ = 0;  // next unread of each stream
 };
 

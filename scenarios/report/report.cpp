@@ -53,13 +53,20 @@ void writePlots(const std::string& run_dir, const RunRecord& rec, const eval::Ev
   writeLinePlot(dir + "/ate_over_time.png", "Position error after alignment", "t [s]", "error [m]", err, false);
 }
 
+std::string checkStatus(const nlohmann::json& c) {
+  if (c.contains("status") && c["status"].is_string()) return c["status"].get<std::string>();
+  return c.value("passed", false) ? "passed" : "failed";
+}
+
 void writeReport(const std::string& path, const Scenario& s, const nlohmann::json& r, bool with_plots) {
   std::ostringstream o;
   const nlohmann::json& validity = r["validity"];
   const bool invalid = validity["valid"] == false;
   o << "# Scenario `" << s.name << "`" << (s.quick ? " (quick)" : "") << "\n\n"
     << s.description << "\n\n"
-    << "**Verdict: " << (invalid ? "INVALID" : r["passed"].get<bool>() ? "PASSED" : "FAILED") << "**  (seed " << s.sim.seed
+    << "**Verdict: " << (invalid ? "INVALID" : r["passed"].get<bool>() ? "PASSED" : "FAILED") << "**"
+    << (r.value("not_measured", 0) > 0 ? fmt::format(" ({} checks not measured)", r.value("not_measured", 0)) : "")
+    << "  (seed " << s.sim.seed
     << ", world `" << s.world << "`, " << s.sim.duration_s << " s"
     << (s.gating ? "" : ", non-gating: " + s.gating_reason) << ")\n\n"
     << "## Physical validity\n\n"
@@ -71,7 +78,8 @@ void writeReport(const std::string& path, const Scenario& s, const nlohmann::jso
   o << "\n## Checks\n\n| check | value | bound | result | detail |\n|---|---|---|---|---|\n";
   for (const auto& c : r["checks"])
     o << "| " << c["name"].get<std::string>() << " | " << num(c["value"]) << " | " << num(c["bound"])
-      << " | " << (c["passed"].get<bool>() ? "pass" : "**FAIL**") << " | " << c["detail"].get<std::string>() << " |\n";
+      << " | " << (checkStatus(c) == "not_measured" ? "not measured" : c["passed"].get<bool>() ? "pass" : "**FAIL**")
+      << " | " << c["detail"].get<std::string>() << " |\n";
   o << "\n## Metrics\n\n| metric | value |\n|---|---|\n";
   for (const auto& [k, v] : r["metrics"].items()) o << "| " << k << " | " << num(v) << " |\n";
   o << "\n## Baselines (same measurements, same alignment)\n\n| baseline | ATE RMSE [m] | drift [%] |\n|---|---|---|\n";
@@ -85,7 +93,7 @@ void writeReport(const std::string& path, const Scenario& s, const nlohmann::jso
     for (const char* m : {"posyaw", "se3"}) {
       const nlohmann::json& g = a.contains(m) ? a[m] : nlohmann::json::object();
       cells += " | " + num(g.value("ate_rmse_m", nlohmann::json())) + " / " + num(g.value("ate_rot_rmse_deg", nlohmann::json())) +
-               (g.value("alignment_ill_posed", false) ? " (ill-posed)" : "");
+               (g.contains("alignment_ill_posed") && g["alignment_ill_posed"] == true ? " (ill-posed)" : "");
     }
     return cells + " |\n";
   };

@@ -13,6 +13,10 @@
 
 namespace gf {
 
+/// A results.json check's status: "passed", "failed" or "not_measured" (files written before
+/// the status existed: from "passed").
+std::string checkStatus(const nlohmann::json& check);
+
 /// plots/trajectory_xy.png (gt, estimate, baselines, top-down) and plots/ate_over_time.png.
 void writePlots(const std::string& run_dir, const RunRecord& rec, const eval::EvalResult& est,
                 const std::vector<std::pair<std::string, eval::EvalResult>>& baselines);

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "estimator/io/atomic_file.hpp"
+#include "scenarios/report/report.hpp"
 
 namespace gf {
 
@@ -47,7 +48,7 @@ std::string junit(const std::vector<SuiteEntry>& entries) {
     const std::string name = e.results.is_object() ? e.results.value("scenario", e.file) : e.file;
     const auto checks = e.results.is_object() ? e.results["checks"] : nlohmann::json::array();
     int failures = 0;
-    for (const auto& c : checks) failures += c["passed"].get<bool>() ? 0 : 1;
+    for (const auto& c : checks) failures += checkStatus(c) == "passed" ? 0 : 1;
     const bool invalid = e.results.is_object() && e.results.contains("validity") &&
                          e.results["validity"]["valid"] == false;
     if (!e.results.is_object() || invalid) failures += 1;
@@ -64,7 +65,7 @@ std::string junit(const std::vector<SuiteEntry>& entries) {
                        xmlEscape(name), e.exit_code);
     for (const auto& c : checks) {
       o << fmt::format("    <testcase name=\"{}\" classname=\"{}\">", xmlEscape(c["name"].get<std::string>()), xmlEscape(name));
-      if (!c["passed"].get<bool>())
+      if (checkStatus(c) != "passed")  // suite runs --require-all: not measured is a failure there
         o << fmt::format("<failure message=\"{}\"/>", xmlEscape(c["detail"].get<std::string>()));
       if (!e.gating) o << "<system-out>non-gating</system-out>";
       o << "</testcase>\n";
@@ -88,7 +89,9 @@ std::string markdown(const std::vector<SuiteEntry>& entries, double wall_s, int 
     const auto& r = e.results;
     std::string failed;
     for (const auto& c : r["checks"])
-      if (!c["passed"].get<bool>()) failed += (failed.empty() ? "" : ", ") + c["name"].get<std::string>();
+      if (checkStatus(c) != "passed")
+        failed += (failed.empty() ? "" : ", ") + c["name"].get<std::string>() +
+                  (checkStatus(c) == "not_measured" ? " (not measured)" : "");
     const auto& ate = r["metrics"]["ate_rmse_m"];
     const auto& mode = r["metrics"]["init_mode"];
     o << "| " << r.value("scenario", "") << " | " << (e.gating ? "yes" : "no") << " | "

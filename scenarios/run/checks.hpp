@@ -17,11 +17,21 @@ struct CheckResult {
   nlohmann::json bound;   // what it had to satisfy
   bool passed = false;
   std::string detail;     // human-readable explanation
+  // False when the run lacks what the check compares against (ground truth, labels, fault
+  // timeline, masks, a baseline that did not run): neither passed nor failed, said in detail.
+  // An estimator that gives nothing to grade (never initialized, no trajectory) is measured: it fails.
+  bool measured = true;
 
+  /// "passed", "failed" or "not_measured".
+  const char* status() const { return !measured ? "not_measured" : passed ? "passed" : "failed"; }
   nlohmann::json toJson() const {
-    return {{"name", name}, {"value", value}, {"bound", bound}, {"passed", passed}, {"detail", detail}};
+    return {{"name", name}, {"value", value}, {"bound", bound}, {"passed", passed}, {"status", status()},
+            {"detail", detail}};
   }
 };
+
+/// A check that cannot be measured on this run: `why` names what is missing.
+CheckResult notMeasured(const std::string& name, const nlohmann::json& bound, const std::string& why);
 
 /// The scenario's checks on a run's figures (figures.hpp); `baselines` by name, an estimator
 /// variant's ENU trajectory as "<name>_enu". The last check is always "coverage"

@@ -29,6 +29,7 @@ class DatasetSource : public MeasurementSource {
   std::vector<StampedPose> truth() const override { return truth_; }
   std::optional<Pose> truthPose(double t) const override { return truthAt(truth_, t); }
   std::vector<sim::FaultEvent> faults() const override { return faults_; }
+  bool hasFaultTimeline() const override { return reader_.hasFaultTimeline(); }
   double progress() const override { return total_ ? double(delivered_) / double(total_) : 1.0; }
   std::string labelsPath() const override { return labels_; }
   std::string validityPath() const override { return validity_; }

@@ -39,6 +39,7 @@ std::vector<bool> flaggedFrames(const std::string& event, const std::vector<doub
 }  // namespace
 
 nlohmann::json DetectionResult::toJson() const {
+  if (!missing.empty()) return {{"not_measured", missing}};
   const auto ratio = [](double v) { return v < 0 ? nlohmann::json() : nlohmann::json(v); };
   nlohmann::json lat = nlohmann::json::array();
   for (double l : event_latency_s) lat.push_back(ratio(l));

@@ -35,6 +35,7 @@ struct DetectionResult {
   std::vector<double> event_latency_s;  // per event, first flagged frame - window start; -1 never
   int false_events = 0;                 // runs of flagged frames touching no truth window
   double false_events_per_min = -1;     // per minute of graded time outside the truth
+  std::string missing;  // the run lacks the truth (labels, fault timeline): not graded, not measured
   nlohmann::json toJson() const;
 };
 

@@ -152,9 +152,13 @@ void dynamicFeatureChecks(const DynamicFeaturesCheck& c, const std::optional<Dyn
   const auto bound = [&](const char* metric, const char* group, const Measured& v, int removed, int in_solve,
                          double b, bool lower) {
     CheckResult r{std::string("dynamic_features.") + metric, toJson(v), b, false, ""};
+    if (d && !d->error.empty()) {  // no walker masks to grade against
+      out.push_back(notMeasured(r.name, b, d->error));
+      return;
+    }
     const std::string counts = fmt::format("{} of {} {} tracks that reached the solve removed", removed, in_solve, group);
     if (!v) {
-      r.detail = "not measured (" + (!d ? std::string("no metrics.dynamic") : !d->error.empty() ? d->error : counts) + ")";
+      r.detail = "not measured (" + (!d ? std::string("no metrics.dynamic") : counts) + ")";
     } else {
       r.passed = lower ? *v >= b : *v <= b;
       r.detail = fmt::format("{:.3f} {} {:.3f} ({})", *v, lower ? (r.passed ? ">=" : "<") : (r.passed ? "<=" : ">"), b,

@@ -15,6 +15,7 @@ nlohmann::json AccuracyFigures::toJson() const {
                       {"matched_poses", matched_poses}};
   if (!eval_error.empty()) {
     m["eval_error"] = eval_error;
+    if (!missing.empty()) m["not_measured"] = missing;
     return m;
   }
   m["align"] = align;
@@ -32,6 +33,7 @@ nlohmann::json VisualRejoinFigures::toJson() const {
                       {"first_visual_solve_s", gf::toJson(first_visual_solve_s)},
                       {"delay_s", gf::toJson(delay_s)}};
   if (!reason.empty()) m["reason"] = reason;
+  if (!missing.empty()) m["not_measured"] = missing;
   return m;
 }
 
@@ -69,6 +71,7 @@ nlohmann::json GnssFigures::toJson() const {
       {"los_rejected_share", gf::toJson(nlos.los_rejected_share)},
       {"outage", outage.toJson()},
       {"enu_drift", enu_drift.detail}};
+  if (!missing.empty()) g["not_measured"] = missing;
   nlohmann::json& n = g["nlos"];
   n = nlos.detail.is_object() ? nlos.detail : nlohmann::json::object();
   if (!nlos.error.empty()) {

@@ -30,6 +30,7 @@ struct AccuracyFigures {
   double rotation_leverage_deg = 0;
   bool ill_posed = false;
   std::string eval_error;             // why there are no figures ("": evaluated)
+  std::string missing;  // what the run lacks for these figures (no ground truth): checks not measured
   Measured rpe(const std::string& key) const;
   nlohmann::json toJson() const;
 };
@@ -43,6 +44,7 @@ struct InitFigures {
 struct VisualRejoinFigures {
   Measured fault_end_s, first_visual_solve_s, delay_s;
   std::string reason;  // why delay_s is empty ("" when measured)
+  std::string missing;  // the run has no fault timeline: not measured
   nlohmann::json toJson() const;
 };
 
@@ -63,7 +65,7 @@ struct LowSpeedFigures {
 
 struct NlosFigures {
   Measured nlos_rejected_share, los_rejected_share;
-  std::string error;  // why not measured ("": measured)
+  std::string error;  // what is missing (no GNSS truth log): not measured
   int sat_epochs = 0, rejected = 0, los_sat_epochs = 0, los_rejected = 0;
   nlohmann::json detail;  // epochs graded / skipped, rejections by reason
 };
@@ -72,7 +74,7 @@ struct OutageFigures {
   Measured entry_delay_max_s, exit_delay_max_s;  // empty: nothing graded, or an event missing
   Measured entry_delay_min_s, exit_delay_min_s;  // negative: an event before its truth epoch
   double early_tolerance_s = 0;
-  std::string error;
+  std::string error;  // what is missing (no GNSS truth log): not measured
   int graded = 0, missed = 0, not_recovered = 0, degraded_outside_outages = 0;
   nlohmann::json detail;  // truth definition, per-outage list, other counts
   nlohmann::json toJson() const;
@@ -86,6 +88,7 @@ struct CompareFigures {
 };
 
 struct GnssFigures {
+  std::string missing;  // the run has no ground truth: the truth-based figures are not measured
   LowSpeedFigures lowspeed;
   NlosFigures nlos;
   OutageFigures outage;
@@ -97,7 +100,7 @@ struct GnssFigures {
 /// Walking people: the consistency check's removals (dynamic_eval.hpp).
 struct DynamicFigures {
   Measured people_removed_share, static_removed_share;
-  std::string error;
+  std::string error;  // what is missing (no walker masks): not measured
   int people_removed = 0, people_in_solve = 0, static_removed = 0, static_in_solve = 0;
   nlohmann::json detail;  // the full counts
 };

@@ -11,6 +11,10 @@ namespace gf {
 AccuracyFigures accuracyMetrics(const std::vector<StampedPose>& gt, const std::vector<StampedPose>& est,
                                 eval::AlignMode align, eval::EvalResult* result) {
   AccuracyFigures m;
+  if (gt.empty()) {  // a real robot's recording: nothing to grade against
+    m.eval_error = m.missing = "no ground truth";
+    return m;
+  }
   eval::EvalOptions opts;
   opts.align = align;
   try {

@@ -53,16 +53,21 @@ Windows intersect(const Windows& a, const Windows& b) {
 /// Truth windows of a detection check: labels.csv for label truths, else the fault timeline or
 /// ground-truth stillness. A physical fault (carpet_pull, suspension, wheel_slip, push) is
 /// graded where the physics shows it inside its windows (labels.csv wheel_invalid), when the
-/// labels are there. A label truth without labels is an input error.
-Windows detectionTruth(const std::string& truth, const RunRecord& rec) {
-  if (!isLabelTruth(truth)) {
-    Windows declared = truthWindows(truth, rec.faults, rec.still_windows);
-    if (!sim::isPhysicalFault(truth) || rec.labels.empty()) return declared;
-    return intersect(declared, labelWindows(rec.labels, "wheel_invalid"));
+/// labels are there. `missing` receives what the run lacks to grade it ("" when it can).
+Windows detectionTruth(const std::string& truth, const RunRecord& rec, std::string& missing) {
+  missing.clear();
+  if (isLabelTruth(truth)) {
+    if (rec.labels.empty()) missing = "detection truth '" + truth + "' needs labels.csv (a live sim run or a dataset with labels)";
+    return labelWindows(rec.labels, truth);
   }
-  if (rec.labels.empty())
-    throw InputError("detection truth '" + truth + "' needs labels.csv (a live sim run or a dataset with labels)");
-  return labelWindows(rec.labels, truth);
+  if (truth == "stationary") {
+    if (rec.truth.empty()) missing = "truth 'stationary' needs ground truth";
+  } else if (!rec.fault_timeline) {
+    missing = "no fault timeline in the source (faults.jsonl or a bag's fault topic)";
+  }
+  Windows declared = truthWindows(truth, rec.faults, rec.still_windows);
+  if (!sim::isPhysicalFault(truth) || rec.labels.empty()) return declared;
+  return intersect(declared, labelWindows(rec.labels, "wheel_invalid"));
 }
 
 /// Share of the camera frames from `from_s` on with an estimated pose within max_dt (the
@@ -101,12 +106,15 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
   metrics.accuracy = accuracyMetrics(rec.truth, rec.estimate, align, &est_eval);
   metrics.ate_by_alignment = alignmentComparison(rec.truth, rec.estimate, metrics.accuracy, align);
   metrics.init = initMetrics(rec.events);
-  if (s.checks.visual_rejoin.enabled())
+  if (s.checks.visual_rejoin.enabled()) {
     metrics.visual_rejoin =
         visualRejoinMetrics(rec.events, truthWindows(s.checks.visual_rejoin.after, rec.faults, rec.still_windows));
+    if (!rec.fault_timeline) metrics.visual_rejoin->missing = "no fault timeline in the source";
+  }
   if (gnss) {
     metrics.enu = accuracyMetrics(rec.truth, rec.estimate_enu, eval::AlignMode::NONE);
     metrics.gnss = gnssMetrics(s, rec.events, rec.truth, rec.estimate_enu, rec.baselines);  // gnss_eval.hpp
+    if (rec.truth.empty()) metrics.gnss->missing = "no ground truth";
   }
   metrics.events = rec.event_count;
   const double grade_from = s.checks.gradeFrom();
@@ -114,8 +122,14 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
   metrics.map = rec.map_metrics;
   metrics.dynamic = rec.dynamic;
   const GradingSpan span{grade_from, metrics.init.time_s.value_or(-1.0)};
-  for (const auto& d : s.checks.detections)
-    metrics.detections[d.key()] = gradeDetection(d, rec.camera_frames, rec.events, detectionTruth(d.truth, rec), span);
+  for (const auto& d : s.checks.detections) {
+    std::string missing;
+    const Windows truth = detectionTruth(d.truth, rec, missing);
+    DetectionResult r;
+    if (missing.empty()) r = gradeDetection(d, rec.camera_frames, rec.events, truth, span);
+    r.missing = missing;
+    metrics.detections[d.key()] = r;
+  }
   BaselineTable baselines;
   std::vector<std::pair<std::string, eval::EvalResult>> baseline_evals;
   for (const auto& [name, traj] : rec.baselines) {
@@ -130,17 +144,22 @@ RunOutput writeRunOutputs(const Scenario& s, const RunRecord& rec, const RunOpti
   const auto checks = evaluateChecks(s.checks, metrics, baselines);
   RunOutput out;
   out.invalid = rec.validity.measured && !rec.validity.valid();
-  out.passed = !out.invalid;  // the loader guarantees at least one check
+  // Passed: every measured check passed (the loader guarantees at least one check); one that
+  // could not be measured is neither, counted, and fails only under require_all.
+  int not_measured = 0;
+  bool failed = false;
   nlohmann::json jchecks = nlohmann::json::array();
   for (const auto& c : checks) {
-    out.passed = out.passed && c.passed;
+    if (!c.measured) ++not_measured;
+    else failed = failed || !c.passed;
     jchecks.push_back(c.toJson());
   }
+  out.passed = !out.invalid && !failed && !(opts.require_all && not_measured > 0);
   out.results = {{"scenario", s.name}, {"seed", s.sim.seed}, {"quick", s.quick},
                  {"gating", s.gatesThisRun()},
                  {"gating_reason", s.gatesThisRun() || !s.gating ? s.gating_reason
                                                                  : "ci_variant full: " + s.ci_variant_reason},
-                 {"passed", out.passed}, {"validity", toJson(rec.validity)}, {"checks", jchecks}, {"metrics", metrics.toJson()},
+                 {"passed", out.passed}, {"not_measured", not_measured}, {"require_all", opts.require_all}, {"validity", toJson(rec.validity)}, {"checks", jchecks}, {"metrics", metrics.toJson()},
                  {"baselines", toJson(baselines)}, {"timing", timingJson(rec)}};
   if (opts.plots) {
     writePlots(dir.string(), rec, est_eval, baseline_evals);

@@ -29,6 +29,7 @@ struct RunRecord {
   std::vector<StampedPose> estimate_enu;  // GNSS: body in ENU about the world origin (empty without)
   std::vector<std::pair<std::string, std::vector<StampedPose>>> baselines;
   std::vector<sim::FaultEvent> faults;
+  bool fault_timeline = true;          // false: the source has none (faults empty because unknown)
   std::vector<Event> events;           // the events the evaluation reads (EventLog::kept)
   std::size_t event_count = 0;         // every event (all are in events.jsonl)
   std::vector<Estimator::FrameTiming> timings;

@@ -216,6 +216,7 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
   rec.truth = truth.takeCompact();
   rec.still_windows = truth.stillWindows();
   rec.faults = source.faults();
+  rec.fault_timeline = source.hasFaultTimeline();
   rec.validity = runValidity(scenario, source);
   rec.event_count = events.count();
   rec.events = events.takeKept();

@@ -18,6 +18,7 @@ struct RunOptions {
   bool baselines = true;        // run the scenario's baselines too
   bool plots = true;            // write plots/*.png
   bool map = false;             // build the dense colour map even when the scenario's map is off
+  bool require_all = false;     // a check that is not measured fails the run (CI)
 };
 
 struct RunOutput {

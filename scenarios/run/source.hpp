@@ -26,6 +26,9 @@ class MeasurementSource {
   /// Without copying the whole truth (the default does: override it).
   virtual std::optional<Pose> truthPose(double t) const;
   virtual std::vector<sim::FaultEvent> faults() const = 0;
+  /// False when the source carries no fault timeline (a bag, a dataset without faults.jsonl):
+  /// then faults() is empty because nothing is known, and checks graded on it are not measured.
+  virtual bool hasFaultTimeline() const { return true; }
   /// Appends the body-truth samples not handed over yet (time order); at_end: next() has
   /// returned false. The default hands over truth() once, at the end; the live simulator
   /// streams them while it runs (the runner writes and compacts them as they come).

@@ -19,6 +19,26 @@ strip_clock() { sed -E 's/"ms":[-0-9.e+]+,?//g' "$1"; }
 cmp <(strip_clock "$work/live/events.jsonl") <(strip_clock "$work/replay/events.jsonl")
 echo "replay: trajectory.tum and events.jsonl (less wall-clock fields) identical to the live run"
 
+# A dataset without labels.csv, faults.jsonl and ground truth (as a real robot's recording):
+# the checks that need them are not measured (exit 0, counted), and fail under --require-all.
+bare="$work/bare"
+cp -r "$work/dataset" "$bare"
+rm -f "$bare/labels.csv" "$bare/faults.jsonl" "$bare/groundtruth.tum"
+set +e
+"$gf" replay "$bare" --scenario "$scenario" --quick --quiet --no-baselines --out "$work/bare_run" > "$work/bare.log" 2>&1
+rc=$?
+"$gf" replay "$bare" --scenario "$scenario" --quick --quiet --no-baselines --require-all --out "$work/bare_strict" \
+     > "$work/bare_strict.log" 2>&1
+rc_strict=$?
+set -e
+[ "$rc" = 0 ] || { echo "expected exit 0 without truth, got $rc"; cat "$work/bare.log"; exit 1; }
+grep -q "checks not measured" "$work/bare.log"
+grep -q "n/m \] accuracy.ate_rmse_m .*not measured: no ground truth" "$work/bare.log"
+grep -q "n/m \] detect.wheel_invalid->wheel_anomaly\.[a-z_]* .*needs labels.csv" "$work/bare.log"
+[ "$rc_strict" = 1 ] || { echo "expected exit 1 under --require-all, got $rc_strict"; cat "$work/bare_strict.log"; exit 1; }
+cmp "$work/bare_run/trajectory.tum" "$work/replay/trajectory.tum"
+echo "no truth, labels or faults: exit 0 with the checks not measured, exit 1 under --require-all"
+
 # An impossible bound must fail with exit 1 and name the check.
 set +e
 "$gf" replay "$work/dataset" --scenario "$scenario" --quick --quiet --out "$work/impossible" \

@@ -25,6 +25,7 @@ void setupReplay(CLI::App& app, int& rc) {
     opts.out_dir = args->out.empty() ? outDir(*args, s) + "-replay" : args->out;
     opts.progress = !args->quiet;
     opts.baselines = !args->no_baselines;
+    opts.require_all = args->require_all;
     opts.map = *map;
     rc = printOutcome(runScenario(s, *source, opts), opts.out_dir);
   });

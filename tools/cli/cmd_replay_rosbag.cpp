@@ -26,6 +26,7 @@ class BagSource : public MeasurementSource {
   const Calibration& calibration() const override { return reader_.calibration(); }
   std::vector<StampedPose> truth() const override { return reader_.truth(); }
   std::vector<sim::FaultEvent> faults() const override { return {}; }
+  bool hasFaultTimeline() const override { return false; }
   double progress() const override { return total_ ? double(delivered_) / double(total_) : 1.0; }
 
  private:
@@ -70,6 +71,7 @@ void setupReplayRosbag(CLI::App& app, int& rc) {
     ro.out_dir = args->out.empty() ? outDir(*args, s) + "-rosbag" : args->out;
     ro.progress = !args->quiet;
     ro.baselines = !args->no_baselines;
+    ro.require_all = args->require_all;
     rc = printOutcome(runScenario(s, source, ro), ro.out_dir);
   });
 }

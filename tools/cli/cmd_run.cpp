@@ -25,6 +25,7 @@ void setupRun(CLI::App& app, int& rc) {
     opts.map = *map;
     opts.progress = !args->quiet;
     opts.baselines = !args->no_baselines;
+    opts.require_all = args->require_all;
     rc = printOutcome(runScenario(s, *source, opts), opts.out_dir);
   });
 }

@@ -64,7 +64,7 @@ int runMonteCarlo(const SuiteArgs& a, const std::vector<std::string>& files) {
     for (int k = 0; k < a.seeds; ++k) {
       const int seed = static_cast<int>(s.sim.seed) + k;
       const std::string dir = a.out + "/" + fs::path(file).stem().string() + "/seed" + std::to_string(seed);
-      ChildRun r{{"run", file, "--quiet", "--out", dir, "--seed", std::to_string(seed)}, dir + ".log"};
+      ChildRun r{{"run", file, "--quiet", "--require-all", "--out", dir, "--seed", std::to_string(seed)}, dir + ".log"};
       if (a.quick) r.args.push_back("--quick");
       for (const auto& x : a.sets) { r.args.push_back("--set"); r.args.push_back(x); }
       fs::create_directories(fs::path(dir).parent_path());
@@ -119,7 +119,7 @@ int runSuite(const SuiteArgs& a) {
   std::vector<ChildRun> runs;
   for (const auto& file : files) {
     const std::string dir = a.out + "/" + fs::path(file).stem().string();
-    ChildRun r{{"run", file, "--quiet", "--out", dir}, dir + ".log"};
+    ChildRun r{{"run", file, "--quiet", "--require-all", "--out", dir}, dir + ".log"};
     if (a.quick) r.args.push_back("--quick");
     for (const auto& s : a.sets) { r.args.push_back("--set"); r.args.push_back(s); }
     runs.push_back(r);
@@ -127,7 +127,7 @@ int runSuite(const SuiteArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<SuiteEntry> entries(files.size());
   runChildren(runs, a.jobs, [&](std::size_t i, int code) {
-    entries[i] = loadSuiteEntry(files[i], runs[i].args[4], code);
+    entries[i] = loadSuiteEntry(files[i], runs[i].args[5], code);
     std::cout << "  " << (code == 0 ? "pass" : "FAIL") << "  " << files[i] << " (exit " << code << ")\n";
   });
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

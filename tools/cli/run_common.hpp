@@ -19,16 +19,18 @@ struct ScenarioArgs {
   bool quick = false;
   bool quiet = false;
   bool no_baselines = false;
+  bool require_all = false;
 };
 
-/// Adds --out, --seed, --quick, --set, --quiet, --no-baselines.
+/// Adds --out, --seed, --quick, --set, --quiet, --no-baselines, --require-all.
 void addScenarioOptions(CLI::App* cmd, ScenarioArgs& a);
 /// Loads the scenario with --quick/--seed/--set applied.
 Scenario loadFromArgs(const ScenarioArgs& a);
 /// Default run folder: runs/<name>[-quick].
 std::string outDir(const ScenarioArgs& a, const Scenario& s);
-/// Prints the check table; returns the exit code (0 all passed, 1 a check failed, 2 the run
-/// is invalid: its problems go to stderr).
+/// Prints the check table; returns the exit code (0 every measured check passed, 1 a check
+/// failed or, with --require-all, was not measured, 2 the run is invalid: its problems go to
+/// stderr).
 int printOutcome(const RunOutput& out, const std::string& dir);
 
 }  // namespace gf::cli

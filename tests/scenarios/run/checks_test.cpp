@@ -116,6 +116,41 @@ TEST(Checks, RegressionBoundFollowsTheNamedCheck) {
   EXPECT_EQ(test::ownChecks(c, test::withAte(0.05)).size(), 1u);
 }
 
+TEST(Checks, MissingReferenceIsNotMeasuredMissingOutputFails) {
+  Checks c;
+  c.accuracy.ate_rmse_max = 0.1;
+  c.baselines.must_beat = {"wheel_odometry"};
+  DetectionSpec d;
+  d.truth = "wheel_invalid";
+  d.event = "wheel_anomaly";
+  d.recall_min = 0.9;
+  c.detections.push_back(d);
+  // A recording without ground truth, labels or baselines: nothing to grade against.
+  RunMetrics real;
+  real.accuracy.eval_error = real.accuracy.missing = "no ground truth";
+  real.detections[d.key()].missing = "detection truth 'wheel_invalid' needs labels.csv";
+  for (const auto& r : test::ownChecks(c, real)) {
+    EXPECT_FALSE(r.measured) << r.name;
+    EXPECT_FALSE(r.passed) << r.name;
+    EXPECT_STREQ(r.status(), "not_measured");
+    EXPECT_NE(r.detail.find("not measured: "), std::string::npos) << r.detail;
+  }
+  // The truth is there but the estimator gave nothing: that is measured, and fails.
+  RunMetrics silent = test::withAte(std::nullopt);
+  silent.detections[d.key()] = DetectionResult{};
+  const auto r = test::ownChecks(c, silent, {{"wheel_odometry", test::baseline(0.2)}});
+  ASSERT_EQ(r.size(), 3u);
+  for (const auto& x : r) EXPECT_TRUE(x.measured) << x.name;
+  for (const auto& x : r) EXPECT_FALSE(x.passed) << x.name;
+  // A baseline that did not run: the comparison is not measured, the rest stands.
+  const auto nob = test::ownChecks(c, test::withAte(0.05));
+  EXPECT_TRUE(nob[0].passed);
+  ASSERT_EQ(nob.size(), 3u);
+  EXPECT_FALSE(nob[2].measured);
+  EXPECT_NE(nob[2].detail.find("did not run"), std::string::npos) << nob[2].detail;
+  EXPECT_EQ(nob[2].toJson()["status"], "not_measured");
+}
+
 TEST(Metrics, VisualRejoinIsTheFirstSolveWithLandmarksAfterTheLastWindow) {
   const auto solve = [](double t, int landmarks) { return Event::of(toNs(t), ev::Solver{3, 1.0, 1.0, 2.0, landmarks}); };
   const std::vector<Event> ev{solve(1.0, 30),  // before: ignored
