@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <stdexcept>
 
@@ -22,10 +23,13 @@ constexpr const char* kLayout = "'t tx ty tz qx qy qz qw'";
   throw InputError(file + ":" + std::to_string(line) + ": " + what);
 }
 
-bool isBlankOrComment(const std::string& s) {
-  const auto first = s.find_first_not_of(" \t\r");
-  return first == std::string::npos || s[first] == '#';
+/// The line without its comment ('#' to the end).
+std::string withoutComment(const std::string& s) {
+  const auto hash = s.find('#');
+  return hash == std::string::npos ? s : s.substr(0, hash);
 }
+
+bool isBlank(const std::string& s) { return s.find_first_not_of(" \t\r") == std::string::npos; }
 
 /// Parse one token as a finite double; fails with the column name otherwise.
 double parseNumber(const std::string& tok, const char* column, const std::string& file, int line) {
@@ -91,21 +95,55 @@ std::string fixed9(double v) {
 
 }  // namespace
 
-std::vector<StampedPose> readTum(const std::string& path) {
+std::vector<StampedPose> readTum(const std::string& path, TumOrder order, std::vector<std::string>* warnings) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open trajectory file");
-  std::vector<StampedPose> out;
-  int line = 0, prev_line = 0;
+  std::vector<StampedPose> rows;
+  std::vector<int> lines;  // file line of each row
+  int line = 0;
   for (std::string text; std::getline(in, text);) {
     ++line;
-    if (isBlankOrComment(text)) continue;
-    StampedPose sp = parseLine(text, path, line);
-    if (!out.empty()) checkOrder(out.back(), sp, prev_line, path, line);
-    out.push_back(sp);
-    prev_line = line;
+    const std::string body = withoutComment(text);
+    if (isBlank(body)) continue;
+    StampedPose sp = parseLine(body, path, line);
+    if (order == TumOrder::Strict && !rows.empty()) checkOrder(rows.back(), sp, lines.back(), path, line);
+    rows.push_back(sp);
+    lines.push_back(line);
   }
-  if (out.empty())
+  if (rows.empty())
     fail(path, std::max(line, 1), "no poses in file; expected lines " + std::string(kLayout));
+  if (order == TumOrder::Strict) return rows;
+  std::vector<std::string> said;
+  // Sorted by time, file order kept among equal stamps (so "first" below is the file's first).
+  std::vector<std::size_t> idx(rows.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  std::size_t unsorted = 0, first_unsorted = 0;
+  for (std::size_t i = 1; i < rows.size(); ++i)
+    if (rows[i].t < rows[i - 1].t && unsorted++ == 0) first_unsorted = i;
+  if (unsorted > 0) {
+    std::stable_sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return rows[a].t < rows[b].t; });
+    said.push_back(path + ":" + std::to_string(lines[first_unsorted]) + ": " + std::to_string(unsorted) +
+                   " row(s) earlier than the row before them; the trajectory is sorted by time");
+  }
+  std::vector<StampedPose> out;
+  out.reserve(rows.size());
+  std::size_t kept = 0;
+  for (const std::size_t i : idx) {
+    if (!out.empty() && rows[i].t == out.back().t) {
+      std::ostringstream msg;
+      msg.precision(17);
+      msg << path << ":" << lines[i] << ": duplicate timestamp " << rows[i].t << " (first at line " << lines[kept]
+          << "); the first is kept";
+      said.push_back(msg.str());
+      continue;
+    }
+    out.push_back(rows[i]);
+    kept = i;
+  }
+  for (const auto& w : said) {
+    if (warnings) warnings->push_back(w);
+    else std::cerr << "warning: " << w << "\n";
+  }
   return out;
 }
 

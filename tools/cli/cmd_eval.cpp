@@ -21,14 +21,16 @@ struct EvalArgs {
   bool json = false;
   std::string out_json;
   std::string aligned_out;
+  bool strict = false;
 };
 
 int runEval(const EvalArgs& a) {
   eval::EvalOptions o = a.options;
   o.align = eval::parseAlignMode(a.align);
   o.rpe_pairing = eval::parseRpePairing(a.pairing);
-  const auto gt = readTum(a.gt_path);
-  const auto est = readTum(a.est_path);
+  const TumOrder order = a.strict ? TumOrder::Strict : TumOrder::Lenient;  // lenient: warnings on stderr
+  const auto gt = readTum(a.gt_path, order);
+  const auto est = readTum(a.est_path, order);
   eval::EvalResult r;
   try {
     r = eval::evaluate(gt, est, o);
@@ -65,6 +67,9 @@ void setupEval(CLI::App& app, int& rc) {
   cmd->add_flag("--json", args->json, "print JSON instead of the table");
   cmd->add_option("--out", args->out_json, "also write the JSON result to this file");
   cmd->add_option("--save-aligned", args->aligned_out, "write the aligned estimate (TUM)");
+  cmd->add_flag("--strict", args->strict,
+                "unsorted rows and duplicate stamps are errors (default: sorted, the first of a duplicate "
+                "kept, each said on stderr with file:line, as evo matches them)");
   cmd->callback([args, &rc]() {
     try {
       rc = runEval(*args);

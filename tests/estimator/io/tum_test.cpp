@@ -22,10 +22,10 @@ std::string writeText(const std::string& name, const std::string& text) {
 
 /// Expect readTum to throw an InputError whose message holds "path:line" and `what`.
 void expectError(const std::string& name, const std::string& text, int line,
-                 const std::string& what) {
+                 const std::string& what, TumOrder order = TumOrder::Lenient) {
   const std::string path = writeText(name, text);
   try {
-    readTum(path);
+    readTum(path, order);
     ADD_FAILURE() << name << ": no error thrown";
   } catch (const InputError& e) {
     const std::string msg = e.what();
@@ -107,11 +107,39 @@ TEST(Tum, NonUnitQuaternion) {
   EXPECT_FALSE(::testing::Test::HasFailure());
 }
 
-TEST(Tum, UnsortedAndDuplicateTimestamps) {
-  expectError("unsorted.tum", std::string(kGood) + "0.5 0 0 0 0 0 0 1\n", 2, "not sorted");
+TEST(Tum, StrictRejectsUnsortedAndDuplicateTimestamps) {
+  expectError("unsorted.tum", std::string(kGood) + "0.5 0 0 0 0 0 0 1\n", 2, "not sorted", TumOrder::Strict);
   expectError("dup.tum", std::string(kGood) + "\n1.0 0 0 0 0 0 0 1\n", 3,
-              "duplicate timestamp 1 (same as line 1)");
+              "duplicate timestamp 1 (same as line 1)", TumOrder::Strict);
   EXPECT_FALSE(::testing::Test::HasFailure());
+}
+
+// A real file (TUM RGB-D fr2/desk's ground truth has one stamp twice with two poses): sorted,
+// the first of a duplicate kept (what evo's association matches), each case said with file:line.
+TEST(Tum, LenientSortsKeepsTheFirstDuplicateAndSaysSo) {
+  const std::string path = writeText("messy.tum",
+                                     "# t tx ty tz qx qy qz qw\n"
+                                     "0.0 0 0 0 0 0 0 1\n"
+                                     "2.0 2 0 0 0 0 0 1   # trailing comment\n"
+                                     "  1.0\t1  0 0 0 0 0 1 \r\n"
+                                     "# a comment in the middle\n"
+                                     "2.0 99 0 0 0 0 0 1\n"
+                                     "3.0 3 0 0 0 0 0 1\n");
+  std::vector<std::string> warnings;
+  const auto traj = readTum(path, TumOrder::Lenient, &warnings);
+  ASSERT_EQ(traj.size(), 4u);
+  for (std::size_t i = 0; i < traj.size(); ++i) {
+    EXPECT_DOUBLE_EQ(traj[i].t, double(i));
+    EXPECT_DOUBLE_EQ(traj[i].T.p.x(), double(i)) << i;  // 99 (the second 2.0) dropped
+  }
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_NE(warnings[0].find(path + ":4: 1 row(s) earlier"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[1].find(path + ":6: duplicate timestamp 2 (first at line 3); the first is kept"),
+            std::string::npos)
+      << warnings[1];
+  std::vector<std::string> none;
+  EXPECT_EQ(readTum(writeText("clean.tum", "0 0 0 0 0 0 0 1\n1 0 0 0 0 0 0 1\n"), TumOrder::Lenient, &none).size(), 2u);
+  EXPECT_TRUE(none.empty());
 }
 
 TEST(Tum, EmptyFile) {

@@ -1,6 +1,7 @@
 #include "scenarios/eval/trajectory_eval.hpp"
 
 #include <cmath>
+#include <fstream>
 #include <random>
 #include <string>
 
@@ -303,6 +304,39 @@ TEST(Alignment, SecondaryExtentOfPointLineAndPlane) {
   EXPECT_GT(secondaryExtent(plane), 0.5);
   EXPECT_EQ(secondaryExtent({}), 0.0);
   EXPECT_THROW(alignFromOrientations({Pose()}, {}, false), InputError);
+}
+
+}  // namespace
+}  // namespace gf::eval
+
+namespace gf::eval {
+namespace {
+
+// Real files read as evo reads them: evo keeps every row and matches each estimate stamp to the
+// first ground-truth row of least time difference (numpy argmin), so a duplicated ground-truth
+// stamp counts with its first pose and row order does not matter. The lenient reader gives the
+// same pairs: evo's figure here, by its definitions, is 0.1 m without alignment, 0 with se3.
+TEST(TrajectoryEval, MessyRealFilesGiveEvosResult) {
+  const std::string gt_path = ::testing::TempDir() + "gf_messy_gt.tum";
+  const std::string est_path = ::testing::TempDir() + "gf_messy_est.tum";
+  std::ofstream(gt_path) << "# ground truth\n0 0 0 0 0 0 0 1\n2 2 1 0 0 0 0 1\n1 1 1 0 0 0 0 1\n"
+                            "# spliced here\n2 50 -3 0 0 0 0 1\n3 3 0 0 0 0 0 1\n4 4 0 1 0 0 0 1\n";
+  std::ofstream(est_path) << "3 3.1 0 0 0 0 0 1\n0 0.1 0 0 0 0 0 1\n1 1.1 1 0 0 0 0 1\n"
+                             "2 2.1 1 0 0 0 0 1\n  4\t4.1 0 1 0 0 0 1  \n";
+  std::vector<std::string> warnings;
+  const auto gt = readTum(gt_path, TumOrder::Lenient, &warnings);
+  const auto est = readTum(est_path, TumOrder::Lenient, &warnings);
+  EXPECT_EQ(warnings.size(), 3u);  // gt unsorted + duplicate, est unsorted
+  EvalOptions o;
+  o.align = AlignMode::NONE;
+  o.rpe_distances.clear();
+  o.rpe_deltas_s.clear();
+  const EvalResult none = evaluate(gt, est, o);
+  EXPECT_EQ(none.matched, 5u);
+  EXPECT_NEAR(none.ate_trans_m.rmse, 0.1, 1e-6);
+  o.align = AlignMode::SE3;
+  EXPECT_NEAR(evaluate(gt, est, o).ate_trans_m.rmse, 0.0, 1e-6);
+  EXPECT_THROW(readTum(gt_path, TumOrder::Strict), InputError);
 }
 
 }  // namespace
