@@ -24,6 +24,8 @@ estimator:
 # latency 0.18 ± 0.06 s; regression bound mean + 3 std = 0.135 m is above the 0.10 m bound: the
 # bound gates.
 checks:
+  regression:
+    - {check: accuracy.ate_rmse_m, max: 0.058, variant: quick, source: "docs/montecarlo-quick.md, 10 seeds quick (scenario seed + 0..9), commit 0551cab, 2026-12-22, mean + 3 std"}
   accuracy: {ate_rmse_max: 0.10}
   # Issue #7: ATE <= 0.5x the same run without anomaly detection (paper: 0.07 vs 0.62 m).
   baselines: {must_beat: [wheel_odometry, no_anomaly_detection], tolerance: -0.5}

@@ -6,6 +6,12 @@ description: >
 world: office
 duration: 60
 seed: 3
+ci_variant: full
+ci_variant_reason: >
+  quick run (20 s, 320x240) on 10 seeds (docs/montecarlo-quick.md, commit 0551cab, 2026-12-22)
+  passes on 4: ATE posyaw 0.0375 +- 0.015 m; beats.wheel_odometry holds on 4 (the wheel baseline
+  is 0.0327 m on every seed: the sim's wheels have no per-seed noise or calibration draw, issue
+  'Sensor realism'), ate_pct on 6. The full run passes on 10 of 10 (docs/montecarlo.md).
 robot: {x: 0, y: 0, yaw_deg: 0}
 route:
   lookahead_m: 0.6

@@ -24,6 +24,7 @@ estimator:
 checks:
   regression:
     - {check: accuracy.ate_rmse_m, max: 0.0036, source: "docs/montecarlo.md, 10 seeds full size (scenario seed + 0..9), 2026-12-22, mean + 3 std"}
+    - {check: accuracy.ate_rmse_m, max: 0.0072, variant: quick, source: "docs/montecarlo-quick.md, 10 seeds quick (scenario seed + 0..9), commit 0551cab, 2026-12-22, mean + 3 std"}
   accuracy: {ate_rmse_max: 0.08}
 quick:
   duration: 12

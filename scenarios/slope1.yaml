@@ -22,6 +22,7 @@ estimator:
 checks:
   regression:
     - {check: accuracy.ate_rmse_m, max: 0.11, source: "docs/montecarlo.md, 10 seeds full size (scenario seed + 0..9), 2026-12-22, mean + 3 std"}
+    - {check: accuracy.ate_rmse_m, max: 0.12, variant: quick, source: "docs/montecarlo-quick.md, 10 seeds quick (scenario seed + 0..9), commit 0551cab, 2026-12-22, mean + 3 std"}
   accuracy: {ate_rmse_max: 0.64}
   baselines: {must_beat: [wheel_odometry]}
 quick:

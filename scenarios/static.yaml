@@ -23,6 +23,7 @@ estimator:
 checks:
   regression:
     - {check: accuracy.ate_rmse_m, max: 0.0057, source: "docs/montecarlo.md, 10 seeds full size (scenario seed + 0..9), 2026-12-22, mean + 3 std"}
+    - {check: accuracy.ate_rmse_m, max: 0.0059, variant: quick, source: "docs/montecarlo-quick.md, 10 seeds quick (scenario seed + 0..9), commit 0551cab, 2026-12-22, mean + 3 std"}
   accuracy: {ate_rmse_max: 0.01}
   # Issue #7: without anomaly handling (no_anomaly_detection: neither the anomaly check nor the
   # ZUPT's turning-wheel rule drops a wheel factor) >= 5x worse, i.e. ATE <= 0.2x the baseline's.

@@ -14,6 +14,13 @@ seed: 13
 # 0.137 m <= 1.32 m (was 1.49 m with the gauge hold off: the vision-poor outdoor stretch let the
 # window's yaw drift 35 deg near the door).
 gating: true
+ci_variant: full
+ci_variant_reason: >
+  quick run (66 s, 160x120) on 10 seeds (docs/montecarlo-quick.md, commit 0551cab, 2026-12-22)
+  passes on 5: on seeds 18, 19, 20, 22 a wheel_inconsistent reset at 44.7-45.3 s, as the robot
+  drives out of the hall, leaves the trajectory 9-10 m off (ATE 9.1-10.3 m; seed 17 loses to spp_loose
+  without a reset, 0.88 vs 0.60 m); ATE posyaw 4.1 +- 4.9 m over the ten. The full run passes on 10 of 10
+  (docs/montecarlo.md).
 robot: {x: 40, y: 0, yaw_deg: 0}
 route:
   lookahead_m: 1.0

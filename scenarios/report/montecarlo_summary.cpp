@@ -165,7 +165,8 @@ void writeMonteCarloSummary(const std::string& out_dir, const std::vector<Seeded
       << s["errors"] << ".\n\n| check or figure | mean ± std | min | max | passes |\n|---|---|---|---|---|\n";
     const auto row = [&](const nlohmann::json& c, const std::string& passes) {
       if (c["count"].get<int>() == 0) {
-        o << "| " << c["name"].get<std::string>() << " | not measured | — | — | " << passes << " |\n";
+        // A word (init.mode) or null on every seed: no spread; its passes still count.
+        o << "| " << c["name"].get<std::string>() << " | no number | — | — | " << passes << " |\n";
         return;
       }
       o << fmt::format("| {} | {:.4g} ± {:.2g} | {:.4g} | {:.4g} | {} |\n", c["name"].get<std::string>(),

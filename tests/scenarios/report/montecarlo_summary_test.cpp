@@ -57,7 +57,7 @@ TEST(MonteCarlo, PerScenarioPassRateAndCheckSpread) {
   std::ifstream in(dir + "/montecarlo.md");
   const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(md.find("| office3 | yes | 4 | 2 | 1 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| coverage | not measured |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| coverage | no number |"), std::string::npos) << md;
   EXPECT_NE(md.find("--seeds 4"), std::string::npos);
 }
 
