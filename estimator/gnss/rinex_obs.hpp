@@ -7,6 +7,11 @@
 //   RINEX 2: C1, then P1. Doppler and C/N0 of the same band/attribute (D.., S..).
 // Epoch time: GnssEpoch::gps_time_s = GPS seconds (gnss_time.hpp) and t_ns = gps_time_s in ns.
 // GnssObservation::lock_count = consecutive epochs the satellite has had a pseudorange.
+// Epoch flags: 0 and 1 are observation epochs; 2-5 (events; the epoch fields may be blank) are
+// followed by special records: header records among them apply from there on (new observation
+// types, a new site's marker and position), comments and the rest are skipped; 6 (cycle slips)
+// is followed by records in the observation layout, read and dropped. SBAS and IRNSS records
+// are read and skipped. Header records after the first line may come in any order.
 #pragma once
 
 #include <istream>
