@@ -49,7 +49,7 @@ void forEachMessage(rosbag::Bag& bag, const std::string& bag_name, const std::st
       last = mi.getTime();
       const auto msg = mi.instantiate<M>();
       if (!msg) throw topicError(bag_name, topic, last, "message is not a " + std::string(ros::message_traits::datatype<M>()));
-      order.check(msg->header.stamp);
+      if constexpr (ros::message_traits::HasHeader<M>::value) order.check(msg->header.stamp);  // String: no stamp
       f(*msg);
     }
   } catch (const InputError&) {

@@ -1,11 +1,16 @@
 #include "interop/ros/bag_export.hpp"
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <variant>
 
+#include <nlohmann/json.hpp>
 #include <rosbag/bag.h>
+#include <std_msgs/String.h>
 
+#include "estimator/io/dataset_format.hpp"
 #include "estimator/io/dataset_reader.hpp"
 #include "estimator/io/tum.hpp"
 #include "interop/ros/gf_config.hpp"
@@ -53,14 +58,49 @@ void writeMeasurements(DatasetReader& reader, rosbag::Bag& bag, const ExportOpti
   }
 }
 
+// The body truth, and the IMU's: the generated config makes a VINS-style peer estimate the IMU
+// frame (its "body"), 13 cm from ours on the catalogue robot.
 void writeTruth(const DatasetReader& reader, rosbag::Bag& bag, const ExportOptions& o, ExportStats& st) {
   const std::string gt = reader.groundTruthPath();
   if (gt.empty()) return;
+  const Pose T_b_i = reader.calibration().T_b_i;
   for (const StampedPose& p : readTum(gt)) {
     const auto msg = toPoseMsg(p);
     bag.write(o.topics.ground_truth, bagTime(msg.header.stamp), msg);
+    const auto imu = toPoseMsg({p.t, p.T * T_b_i});
+    bag.write(o.topics.ground_truth_imu, bagTime(imu.header.stamp), imu);
     ++st.truth;
   }
+}
+
+// The fault timeline and the per-frame truth labels, as their dataset files' lines, so a bag
+// replay can grade what the dataset can (faults stamped at their start, labels at 1 ns: they
+// are read whole before the stream).
+void writeTruthFiles(const std::string& dataset_dir, rosbag::Bag& bag, const ExportOptions& o, ExportStats& st) {
+  const auto lines = [](const fs::path& p) {
+    std::vector<std::string> out;
+    std::ifstream in(p);
+    for (std::string l; std::getline(in, l);)
+      if (!l.empty()) out.push_back(l);
+    return out;
+  };
+  const fs::path faults = fs::path(dataset_dir) / dataset::kFaultsFile;
+  if (fs::exists(faults))
+    for (const std::string& l : lines(faults)) {
+      std_msgs::String m;
+      m.data = l;
+      const double start = nlohmann::json::parse(l).at("start").get<double>();  // checked by DatasetReader
+      bag.write(o.topics.faults, bagTime(toRosTime(toNs(std::max(0.0, start)))), m);
+      ++st.faults;
+    }
+  const fs::path labels = fs::path(dataset_dir) / "labels.csv";
+  if (fs::exists(labels))
+    for (const std::string& l : lines(labels)) {
+      std_msgs::String m;
+      m.data = l;
+      bag.write(o.topics.labels, ros::TIME_MIN, m);
+      ++st.labels;
+    }
 }
 
 std::string configPathFor(const fs::path& bag) {
@@ -75,6 +115,8 @@ void writeConfig(const DatasetReader& reader, const fs::path& bag, const ExportO
   fs::create_directories(out_dir);  // the node silently drops vio.txt when it is missing
   g.output_path = out_dir.string() + "/";
   g.gnss_enable = gnss.present;
+  g.wdetect = o.peer_wdetect;
+  g.sets = o.peer_sets;
   if (gnss.present) {
     g.gnss_local_time_diff = gnss.gnss_local_time_diff_s;
     g.iono = gnss.iono;
@@ -89,6 +131,7 @@ ExportStats exportDatasetToBag(const std::string& dataset_dir, const std::string
                                const ExportOptions& opts) {
   DatasetReader reader(dataset_dir);
   const uint32_t compression = compressionOf(opts.compression);
+  if (opts.write_config) checkPeerSets(opts.peer_sets);  // a bad override writes nothing
   const fs::path bag_file = fs::absolute(bag_path);
   const std::string tmp = bag_file.string() + ".tmp";
   ExportStats st;
@@ -100,6 +143,7 @@ ExportStats exportDatasetToBag(const std::string& dataset_dir, const std::string
     writeDatasetGnssNav(dataset_dir, opts.nav_path, bag, opts.topics, gnss);
     writeMeasurements(reader, bag, opts, st, gnss);
     writeTruth(reader, bag, opts, st);
+    writeTruthFiles(dataset_dir, bag, opts, st);
     st.gnss_meas = gnss.meas;
     st.gnss_ephem = gnss.ephem;
     st.gnss_glo_ephem = gnss.glo_ephem;

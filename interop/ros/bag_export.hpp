@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "interop/ros/topics.hpp"
 
@@ -22,10 +23,13 @@ struct ExportOptions {
   std::string compression = "none";     // none | lz4 | bz2 (bag chunk compression)
   bool write_config = true;             // write the Ground-Fusion config next to the bag
   std::string nav_path;                 // RINEX nav file for the ephemeris topics ("" = DATASET/gnss/nav.rnx if present)
+  bool peer_wdetect = false;            // the peer's wheel-anomaly detection (the CLI: on with wheel faults)
+  std::vector<std::string> peer_sets;   // "key=value" overrides of the generated peer config (e.g. wdetect=0)
 };
 
 struct ExportStats {
   std::size_t imu = 0, odom = 0, frames = 0, truth = 0;      // messages per stream
+  std::size_t faults = 0, labels = 0;                          // fault timeline and label rows
   std::size_t gnss_meas = 0, gnss_ephem = 0, gnss_glo_ephem = 0, gnss_iono = 0;
   std::string config_path;  // the Ground-Fusion config written ("" when not written)
 };

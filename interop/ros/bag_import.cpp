@@ -5,7 +5,9 @@
 
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Odometry.h>
+#include <nlohmann/json.hpp>
 #include <sensor_msgs/Imu.h>
+#include <std_msgs/String.h>
 
 #include "interop/ros/bag_check.hpp"
 #include "interop/ros/bag_detail.hpp"
@@ -23,6 +25,9 @@ struct BagReader::Impl {
   std::vector<ImuSample> imu;
   std::vector<WheelSample> wheel;
   std::vector<StampedPose> truth;
+  std::vector<DatasetFault> faults;
+  bool has_faults = false;
+  std::vector<std::string> label_lines;
   std::vector<GnssEpoch> gnss;
   gnss::NavData nav;
   std::unique_ptr<detail::FrameStream> frames;
@@ -32,6 +37,7 @@ struct BagReader::Impl {
 
   void open(const std::string& path);
   void readSmallTopics();
+  void readTruthTopics();
   void rebase();
   void pullFrame();
 };
@@ -57,12 +63,41 @@ void BagReader::Impl::readSmallTopics() {
   });
   gnss = detail::readGnssEpochs(bag, name, t);
   nav = detail::readGnssNav(bag, name, t);
+  readTruthTopics();
   if (!opts.require_ground_truth && detail::topicType(bag, name, t.ground_truth).empty()) return;
   detail::requireTopic(bag, name, t.ground_truth, {"geometry_msgs/PoseStamped"});
   detail::forEachMessage<geometry_msgs::PoseStamped>(bag, name, t.ground_truth,
                                                      [&](const geometry_msgs::PoseStamped& m) {
                                                        truth.push_back(fromPoseMsg(m));
                                                      });
+}
+
+// The exported fault timeline and truth labels (std_msgs/String lines of faults.jsonl and
+// labels.csv), when the bag has them.
+void BagReader::Impl::readTruthTopics() {
+  const BagTopics& t = opts.topics;
+  if (!detail::topicType(bag, name, t.faults).empty()) {
+    detail::requireTopic(bag, name, t.faults, {"std_msgs/String"});
+    has_faults = true;
+    detail::forEachMessage<std_msgs::String>(bag, name, t.faults, [&](const std_msgs::String& m) {
+      nlohmann::json j;
+      try {
+        j = nlohmann::json::parse(m.data);
+      } catch (const nlohmann::json::exception&) {
+        j = nullptr;
+      }
+      if (!j.is_object() || !j.contains("type") || !j["type"].is_string() || !j.contains("start") ||
+          !j["start"].is_number() || !j.contains("end") || !j["end"].is_number())
+        throw InputError(name + ": topic '" + t.faults + "': expected {\"type\": string, \"start\": s, \"end\": s}, got '" +
+                         m.data + "'");
+      faults.push_back({j["type"].get<std::string>(), j["start"].get<double>(), j["end"].get<double>()});
+    });
+  }
+  if (!detail::topicType(bag, name, t.labels).empty()) {
+    detail::requireTopic(bag, name, t.labels, {"std_msgs/String"});
+    detail::forEachMessage<std_msgs::String>(bag, name, t.labels,
+                                             [&](const std_msgs::String& m) { label_lines.push_back(m.data); });
+  }
 }
 
 // Subtracts the first stamp of the IMU, odometry and colour streams from every time.
@@ -76,6 +111,7 @@ void BagReader::Impl::rebase() {
   for (auto& s : wheel) s.t_ns -= origin;
   for (auto& e : gnss) e.t_ns -= origin;
   for (auto& p : truth) p.t = toSec(toNs(p.t) - origin);
+  for (auto& f : faults) f.start_s -= toSec(origin), f.end_s -= toSec(origin);
   if (next_frame) next_frame->t_ns -= origin;
 }
 
@@ -128,6 +164,9 @@ bool BagReader::next(Measurement& m) {
 
 const Calibration& BagReader::calibration() const { return impl_->calib; }
 const std::vector<StampedPose>& BagReader::truth() const { return impl_->truth; }
+const std::vector<DatasetFault>& BagReader::faults() const { return impl_->faults; }
+bool BagReader::hasFaultTimeline() const { return impl_->has_faults; }
+const std::vector<std::string>& BagReader::labelLines() const { return impl_->label_lines; }
 const gnss::NavData& BagReader::navData() const { return impl_->nav; }
 std::size_t BagReader::count() const {
   return impl_->imu.size() + impl_->wheel.size() + impl_->gnss.size() + impl_->frames->colorCount();

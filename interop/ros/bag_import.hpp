@@ -6,7 +6,8 @@
 // twist.linear.x, yaw rate from twist.angular.z), colour sensor_msgs/Image (rgb8, bgr8, mono8)
 // or sensor_msgs/CompressedImage (jpeg/png), depth sensor_msgs/Image (16UC1 mm or 32FC1 m)
 // paired with the colour frame whose stamp is within pair_tolerance_s, and optionally
-// geometry_msgs/PoseStamped ground truth and gnss_comm GNSS topics (GnssMeasMsg epochs into
+// geometry_msgs/PoseStamped ground truth, the exported fault timeline and truth labels
+// (std_msgs/String), and gnss_comm GNSS topics (GnssMeasMsg epochs into
 // the stream, timed by their bag time; ephemerides and iono into navData()). Measurement times
 // are the header stamps (minus the first stamp with rebase_time). Calibration comes from
 // outside (our calibration YAML).
@@ -23,6 +24,7 @@
 #include <vector>
 
 #include "estimator/gnss/ephemeris.hpp"
+#include "estimator/io/dataset_reader.hpp"
 #include "estimator/io/tum.hpp"
 #include "estimator/types/calibration.hpp"
 #include "estimator/types/measurements.hpp"
@@ -56,6 +58,12 @@ class BagReader {
   const Calibration& calibration() const;
   /// Ground truth T_w_b (s on the measurement clock); empty when the topic is absent.
   const std::vector<StampedPose>& truth() const;
+  /// The fault timeline of an exported bag (topics.faults); hasFaultTimeline() false when the
+  /// bag has no such topic (a real robot's: the faults are unknown, not absent).
+  const std::vector<DatasetFault>& faults() const;
+  bool hasFaultTimeline() const;
+  /// labels.csv lines of an exported bag (topics.labels: header first), empty without the topic.
+  const std::vector<std::string>& labelLines() const;
   /// Ephemerides and Klobuchar parameters from the GNSS topics (empty when absent).
   const gnss::NavData& navData() const;
   /// IMU + odometry + colour messages (an upper bound of the stream length, for progress).

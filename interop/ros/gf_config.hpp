@@ -28,7 +28,16 @@ struct GroundFusionConfigOptions {
   double gnss_psr_std = 2.0;          // pseudorange std threshold, m
   double gnss_dopp_std = 2.0;         // Doppler std threshold, Hz
   int gnss_track_num = 5;             // epochs tracked before a satellite is used
+  // The peer's wheel-anomaly detection. On where the recording has wheel faults: with it the
+  // original flags every frame above ~0.1 m/s as an anomaly on a clean office run (office3), and
+  // without it it fails the carpet and suspension cases (anomaly, static).
+  bool wdetect = false;
+  std::vector<std::string> sets;      // "key=value": replaces the generated line "key: ..."
 };
+
+/// Throws std::invalid_argument when a "key=value" of `sets` is malformed or names no key of the
+/// generated config (checked before anything is written).
+void checkPeerSets(const std::vector<std::string>& sets);
 
 /// Writes CONFIG (the node's YAML) and, next to it, CAM_FILE (camera intrinsics in camodocal
 /// format: PINHOLE for none/radtan, KANNALA_BRANDT for equidistant). cam0_calib in CONFIG names

@@ -25,6 +25,9 @@ TYPES = {
     "/camera/imu": "sensor_msgs/Imu",
     "/odom": "nav_msgs/Odometry",
     "/ground_truth/pose": "geometry_msgs/PoseStamped",
+    "/ground_truth/imu_pose": "geometry_msgs/PoseStamped",
+    "/groundfusion/faults": "std_msgs/String",
+    "/groundfusion/labels": "std_msgs/String",
 }
 failures = []
 
@@ -47,15 +50,25 @@ def check_info(bag_path, ds):
     info = yaml.safe_load(subprocess.check_output(["rosbag", "info", "--yaml", bag_path]))
     counts = json.load(open(os.path.join(ds, "dataset.json")))["counts"]
     want = {"/camera/color/image_raw": counts["rgbd"], "/camera/aligned_depth_to_color/image_raw": counts["rgbd"],
-            "/camera/imu": counts["imu"], "/odom": counts["wheel"], "/ground_truth/pose": counts["truth"]}
+            "/camera/imu": counts["imu"], "/odom": counts["wheel"], "/ground_truth/pose": counts["truth"],
+            "/ground_truth/imu_pose": counts["truth"], "/groundfusion/labels": len(lines(os.path.join(ds, "labels.csv")))}
+    faults = lines(os.path.join(ds, "faults.jsonl"))
+    if faults:
+        want["/groundfusion/faults"] = len(faults)
     have = {t["topic"]: (t["type"], t["messages"]) for t in info["topics"]}
     for topic, n in want.items():
         check(have.get(topic) == (TYPES[topic], n), f"rosbag info: {topic} is {have.get(topic)}, want {(TYPES[topic], n)}")
 
 
+def lines(path):
+    return [l.rstrip("\n") for l in open(path) if l.strip()] if os.path.exists(path) else []
+
+
 def check_order(bag):
     last = {}
     for topic, msg, t in bag.read_messages():
+        if not hasattr(msg, "header"):  # the fault and label lines (std_msgs/String)
+            continue
         s = ns(msg.header.stamp)
         check(ns(t) == max(s, 1), f"{topic}: bag time {ns(t)} != stamp {s} (min 1 ns)")
         check(topic not in last or s > last[topic], f"{topic}: stamp {s} not after {last.get(topic)}")
@@ -113,6 +126,21 @@ def check_truth(bag, ds):
         check(same, f"ground truth at {r[0]}: differs")
 
 
+def check_truth_files(bag, ds):
+    """The label and fault topics carry the dataset files' lines; the IMU truth equals groundtruth_imu.tum."""
+    got = [m.data for _, m, _ in bag.read_messages(topics=["/groundfusion/labels"])]
+    check(got == lines(os.path.join(ds, "labels.csv")), f"labels: {len(got)} lines differ from labels.csv")
+    got = [m.data for _, m, _ in bag.read_messages(topics=["/groundfusion/faults"])]
+    check(got == lines(os.path.join(ds, "faults.jsonl")), "faults: lines differ from faults.jsonl")
+    rows = [l.split() for l in open(os.path.join(ds, "groundtruth_imu.tum")) if l.strip() and not l.startswith("#")]
+    got = [m for _, m, _ in bag.read_messages(topics=["/ground_truth/imu_pose"])]
+    check(len(got) == len(rows), f"IMU ground truth: {len(got)} poses, dataset {len(rows)}")
+    for r, m in zip(rows, got):
+        p = m.pose.position
+        check(np.allclose([p.x, p.y, p.z], [float(v) for v in r[1:4]], rtol=0, atol=1e-9),
+              f"IMU ground truth at {r[0]}: differs from groundtruth_imu.tum")
+
+
 def main():
     bag_path, ds = sys.argv[1], sys.argv[2]
     check_info(bag_path, ds)
@@ -121,6 +149,7 @@ def main():
         check_imu_odom(bag, ds)
         check_images(bag, ds)
         check_truth(bag, ds)
+        check_truth_files(bag, ds)
     for f in failures[:20]:
         print("FAIL:", f)
     print(f"check_bag: {'OK' if not failures else str(len(failures)) + ' failures'}")

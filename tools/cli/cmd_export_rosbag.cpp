@@ -5,7 +5,9 @@
 
 #include <fmt/format.h>
 
+#include "estimator/io/dataset_reader.hpp"
 #include "interop/ros/bag_export.hpp"
+#include "sim/faults/fault_params.hpp"
 #include "tools/cli/commands.hpp"
 
 namespace gf::cli {
@@ -26,15 +28,23 @@ void setupExportRosbag(CLI::App& app, int& rc) {
   cmd->add_option("--nav", opts->nav_path, "RINEX navigation file for the ephemeris topics (default: DATASET/gnss/nav.rnx)")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--no-config", *no_config, "Do not write the Ground-Fusion configuration next to the bag");
+  cmd->add_option("--peer-set", opts->peer_sets,
+                  "Override a key of the generated Ground-Fusion config: key=value (repeatable; e.g. "
+                  "wdetect=0, multiple_thread=0, gnss_enable=0)");
   cmd->callback([dataset, out, opts, no_config, &rc] {
     opts->write_config = !*no_config;
+    // The peer's wheel-anomaly detection: on exactly when the recording has a wheel fault
+    // (measured with the original: on, it flags a clean office drive; off, it fails the carpet
+    // and suspension cases); --peer-set wdetect=... overrides.
+    const DatasetReader reader(*dataset);
+    for (const auto& f : reader.faults()) opts->peer_wdetect = opts->peer_wdetect || sim::isPhysicalFault(f.type);
     const auto t0 = std::chrono::steady_clock::now();
     const ros_interop::ExportStats st = ros_interop::exportDatasetToBag(*dataset, *out, *opts);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::cout << fmt::format("bag written to {} in {:.2f} s: {} imu, {} odom, {} rgb + {} depth, {} ground truth, "
-                             "{} gnss epochs, {} + {} ephemerides, {} iono\n",
-                             *out, s, st.imu, st.odom, st.frames, st.frames, st.truth, st.gnss_meas,
-                             st.gnss_ephem, st.gnss_glo_ephem, st.gnss_iono);
+    std::cout << fmt::format("bag written to {} in {:.2f} s: {} imu, {} odom, {} rgb + {} depth, {} ground truth "
+                             "(body and IMU), {} faults, {} label rows, {} gnss epochs, {} + {} ephemerides, {} iono\n",
+                             *out, s, st.imu, st.odom, st.frames, st.frames, st.truth, st.faults, st.labels,
+                             st.gnss_meas, st.gnss_ephem, st.gnss_glo_ephem, st.gnss_iono);
     if (!st.config_path.empty()) std::cout << "Ground-Fusion config: " << st.config_path << "\n";
     rc = 0;
   });

@@ -1,6 +1,9 @@
 // groundfusion replay-rosbag: the estimator and the scenario's checks on a ROS 1 bag (a real
 // robot's or an exported one), with calibration from our calibration YAML. Built only with
 // GF_BUILD_ROS.
+#include <filesystem>
+
+#include "estimator/io/atomic_file.hpp"
 #include "estimator/types/calibration.hpp"
 #include "interop/ros/bag_import.hpp"
 #include "interop/ros/vins_calib.hpp"
@@ -11,11 +14,22 @@
 namespace gf::cli {
 namespace {
 
-// A bag as a run's measurement source (ground truth from the bag's pose topic, no faults).
+// A bag as a run's measurement source: ground truth from the bag's pose topic, the fault
+// timeline and truth labels from their topics when an export put them there.
 class BagSource : public MeasurementSource {
  public:
-  BagSource(const std::string& bag, const Calibration& c, const ros_interop::ImportOptions& o)
-      : reader_(bag, c, o), total_(reader_.count()) {}
+  /// labels_path: where the bag's label lines are written for the evaluation (the run folder's
+  /// labels.csv), when it has them.
+  BagSource(const std::string& bag, const Calibration& c, const ros_interop::ImportOptions& o,
+            const std::string& labels_path)
+      : reader_(bag, c, o), total_(reader_.count()) {
+    for (const auto& f : reader_.faults()) faults_.push_back({f.type, f.start_s, f.end_s});
+    if (reader_.labelLines().empty()) return;
+    writeFileAtomically(labels_path, [&](std::ostream& out) {
+      for (const auto& l : reader_.labelLines()) out << l << "\n";
+    });
+    labels_ = labels_path;
+  }
   bool next(std::vector<Measurement>& out) override {
     Measurement m;
     if (!reader_.next(m)) return false;
@@ -25,13 +39,16 @@ class BagSource : public MeasurementSource {
   }
   const Calibration& calibration() const override { return reader_.calibration(); }
   std::vector<StampedPose> truth() const override { return reader_.truth(); }
-  std::vector<sim::FaultEvent> faults() const override { return {}; }
-  bool hasFaultTimeline() const override { return false; }
+  std::vector<sim::FaultEvent> faults() const override { return faults_; }
+  bool hasFaultTimeline() const override { return reader_.hasFaultTimeline(); }
+  std::string labelsPath() const override { return labels_; }
   double progress() const override { return total_ ? double(delivered_) / double(total_) : 1.0; }
 
  private:
   ros_interop::BagReader reader_;
   std::size_t total_ = 0, delivered_ = 0;
+  std::vector<sim::FaultEvent> faults_;
+  std::string labels_;  // empty: the bag has no label topic
 };
 
 void addTopicOptions(CLI::App* cmd, ros_interop::ImportOptions& o) {
@@ -66,9 +83,10 @@ void setupReplayRosbag(CLI::App& app, int& rc) {
     if (calib->empty() && vins->empty()) throw CLI::RequiredError("--calibration or --vins-config");
     const Scenario s = loadFromArgs(*args);
     const Calibration c = calib->empty() ? ros_interop::calibrationFromVinsConfig(*vins) : loadCalibration(*calib);
-    BagSource source(*bag, c, *opts);
     RunOptions ro;
     ro.out_dir = args->out.empty() ? outDir(*args, s) + "-rosbag" : args->out;
+    std::filesystem::create_directories(ro.out_dir);
+    BagSource source(*bag, c, *opts, (std::filesystem::path(ro.out_dir) / "labels.csv").string());
     ro.progress = !args->quiet;
     ro.baselines = !args->no_baselines;
     ro.require_all = args->require_all;
