@@ -10,7 +10,7 @@ namespace gf {
 namespace {
 
 /// `r` unless the run lacks what it needs (`missing` non-empty): then not measured.
-CheckResult unless(const std::string& missing, CheckResult r) {
+CheckResult unless(const std::string& missing, const CheckResult& r) {
   return missing.empty() ? r : notMeasured(r.name, r.bound, missing);
 }
 

@@ -15,7 +15,7 @@ namespace {
 std::string tempPath(const std::string& name) { return ::testing::TempDir() + "gf_tum_" + name; }
 
 std::string writeText(const std::string& name, const std::string& text) {
-  const std::string path = tempPath(name);
+  std::string path = tempPath(name);
   std::ofstream(path) << text;
   return path;
 }

@@ -11,7 +11,7 @@ namespace gf {
 namespace {
 
 std::string writeLabelsFile(const std::string& name, const std::string& body) {
-  const std::string path = ::testing::TempDir() + "/" + name;
+  std::string path = ::testing::TempDir() + "/" + name;
   std::ofstream(path) << "t_ns,stream,stationary,wheel_invalid,camera_degraded\n" << body;
   return path;
 }
@@ -44,6 +44,7 @@ TEST(LabelTruth, MalformedRowNamesFileAndLine) {
 TEST(LabelTruth, WindowsSpanFlaggedFrames) {
   std::vector<FrameLabel> l;
   const bool flags[] = {false, true, true, false, true};
+  l.reserve(5);
   for (int i = 0; i < 5; ++i) l.push_back({0.1 * i, false, flags[i], false});
   const auto w = labelWindows(l, "wheel_invalid");
   ASSERT_EQ(w.size(), 2u);
