@@ -24,7 +24,7 @@ std::string topicType(rosbag::Bag& bag, const std::string& bag_name, const std::
 
 std::string requireTopic(rosbag::Bag& bag, const std::string& bag_name, const std::string& topic,
                          const std::vector<std::string>& types) {
-  const std::string type = topicType(bag, bag_name, topic);
+  std::string type = topicType(bag, bag_name, topic);
   std::string expected;
   for (const auto& t : types) expected += (expected.empty() ? "" : " or ") + t;
   if (type.empty()) {
