@@ -85,14 +85,20 @@ void writeTruthFiles(const std::string& dataset_dir, rosbag::Bag& bag, const Exp
     return out;
   };
   const fs::path faults = fs::path(dataset_dir) / dataset::kFaultsFile;
-  if (fs::exists(faults))
-    for (const std::string& l : lines(faults)) {
+  if (fs::exists(faults)) {
+    // First a header line, so a timeline without faults is still a known (empty) timeline.
+    const std::vector<std::string> rows = lines(faults);
+    std_msgs::String head;
+    head.data = nlohmann::json{{"fault_timeline", true}, {"faults", rows.size()}}.dump();
+    bag.write(o.topics.faults, ros::TIME_MIN, head);
+    for (const std::string& l : rows) {
       std_msgs::String m;
       m.data = l;
       const double start = nlohmann::json::parse(l).at("start").get<double>();  // checked by DatasetReader
       bag.write(o.topics.faults, bagTime(toRosTime(toNs(std::max(0.0, start)))), m);
       ++st.faults;
     }
+  }
   const fs::path labels = fs::path(dataset_dir) / "labels.csv";
   if (fs::exists(labels))
     for (const std::string& l : lines(labels)) {

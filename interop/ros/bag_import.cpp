@@ -86,6 +86,7 @@ void BagReader::Impl::readTruthTopics() {
       } catch (const nlohmann::json::exception&) {
         j = nullptr;
       }
+      if (j.is_object() && j.contains("fault_timeline")) return;  // the export's header line
       if (!j.is_object() || !j.contains("type") || !j["type"].is_string() || !j.contains("start") ||
           !j["start"].is_number() || !j.contains("end") || !j["end"].is_number())
         throw InputError(name + ": topic '" + t.faults + "': expected {\"type\": string, \"start\": s, \"end\": s}, got '" +

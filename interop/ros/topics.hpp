@@ -14,7 +14,7 @@ struct BagTopics {
   std::string odom = "/odom";                 // nav_msgs/Odometry: twist.linear.x m/s, twist.angular.z rad/s
   std::string ground_truth = "/ground_truth/pose";                  // geometry_msgs/PoseStamped, T_w_b
   std::string ground_truth_imu = "/ground_truth/imu_pose";          // PoseStamped, T_w_i: the frame a VINS-style peer outputs
-  std::string faults = "/groundfusion/faults";  // std_msgs/String, one faults.jsonl line per injected fault (stamp = start)
+  std::string faults = "/groundfusion/faults";  // std_msgs/String: {"fault_timeline":true,"faults":N}, then one faults.jsonl line per fault (stamp = start)
   std::string labels = "/groundfusion/labels";  // std_msgs/String, labels.csv: its header line, then one row per camera frame
   std::string gnss_meas = "/ublox_driver/range_meas";               // gnss_comm/GnssMeasMsg
   std::string gnss_ephem = "/ublox_driver/ephem";                   // gnss_comm/GnssEphemMsg (GPS, Galileo, BeiDou)

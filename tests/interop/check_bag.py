@@ -52,9 +52,8 @@ def check_info(bag_path, ds):
     want = {"/camera/color/image_raw": counts["rgbd"], "/camera/aligned_depth_to_color/image_raw": counts["rgbd"],
             "/camera/imu": counts["imu"], "/odom": counts["wheel"], "/ground_truth/pose": counts["truth"],
             "/ground_truth/imu_pose": counts["truth"], "/groundfusion/labels": len(lines(os.path.join(ds, "labels.csv")))}
-    faults = lines(os.path.join(ds, "faults.jsonl"))
-    if faults:
-        want["/groundfusion/faults"] = len(faults)
+    if os.path.exists(os.path.join(ds, "faults.jsonl")):  # a header line, then the faults
+        want["/groundfusion/faults"] = 1 + len(lines(os.path.join(ds, "faults.jsonl")))
     have = {t["topic"]: (t["type"], t["messages"]) for t in info["topics"]}
     for topic, n in want.items():
         check(have.get(topic) == (TYPES[topic], n), f"rosbag info: {topic} is {have.get(topic)}, want {(TYPES[topic], n)}")
@@ -131,7 +130,10 @@ def check_truth_files(bag, ds):
     got = [m.data for _, m, _ in bag.read_messages(topics=["/groundfusion/labels"])]
     check(got == lines(os.path.join(ds, "labels.csv")), f"labels: {len(got)} lines differ from labels.csv")
     got = [m.data for _, m, _ in bag.read_messages(topics=["/groundfusion/faults"])]
-    check(got == lines(os.path.join(ds, "faults.jsonl")), "faults: lines differ from faults.jsonl")
+    faults = lines(os.path.join(ds, "faults.jsonl"))
+    check(got[:1] == [json.dumps({"fault_timeline": True, "faults": len(faults)}, separators=(",", ":"))],
+          f"faults: header line {got[:1]}")
+    check(got[1:] == faults, "faults: lines differ from faults.jsonl")
     rows = [l.split() for l in open(os.path.join(ds, "groundtruth_imu.tum")) if l.strip() and not l.startswith("#")]
     got = [m for _, m, _ in bag.read_messages(topics=["/ground_truth/imu_pose"])]
     check(len(got) == len(rows), f"IMU ground truth: {len(got)} poses, dataset {len(rows)}")
