@@ -108,8 +108,7 @@ double epochToGps(const CalendarTime& c, const std::string& ts) {
 // information follows, 5 external event, 6 cycle-slip records follow; for 2-5 n_sat counts the
 // special records that follow, and the epoch fields may be blank.
 struct EpochLine {
-  CalendarTime t;
-  bool has_time = true;
+  CalendarTime t;  // unset for an event with blank epoch fields
   int flag = 0, n_sat = 0;
   std::vector<std::string> sats;  // RINEX 2 only: "G01" ...
 };
@@ -121,7 +120,6 @@ EpochLine readEpochLine(LineReader& r, const std::string& line, bool v3) {
   e.n_sat = parseInt(r, line, v3 ? 32 : 29, 3);
   if (e.flag < 0 || e.flag > 6) r.fail("epoch flag " + std::to_string(e.flag) + ": expected 0-6");
   if (e.flag >= 2 && e.flag <= 5 && (v3 ? blankField(line, 2, 27) : blankField(line, 1, 26))) {
-    e.has_time = false;  // an event without a significant epoch
     if (e.n_sat < 0) r.fail("malformed epoch line (expected a record count >= 0)");
     return e;
   }

@@ -128,6 +128,19 @@ void DatasetReader::readFrames() {
   }
 }
 
+DatasetFault parseFaultLine(const std::string& text, const std::string& where) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception&) {
+    throw InputError(where + "expected one JSON object {\"type\":..,\"start\":s,\"end\":s}");
+  }
+  if (!j.is_object() || !j.contains("type") || !j["type"].is_string() || !j.contains("start") ||
+      !j["start"].is_number() || !j.contains("end") || !j["end"].is_number())
+    throw InputError(where + "expected {\"type\": string, \"start\": seconds, \"end\": seconds}");
+  return {j["type"].get<std::string>(), j["start"].get<double>(), j["end"].get<double>()};
+}
+
 void DatasetReader::readFaults() {
   const fs::path path = fs::path(dir_) / dataset::kFaultsFile;
   std::ifstream in(path);
@@ -136,17 +149,7 @@ void DatasetReader::readFaults() {
   int line = 0;
   for (std::string s; std::getline(in, s);) {
     ++line;
-    const std::string where = std::string(dataset::kFaultsFile) + ":" + std::to_string(line) + ": ";
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(s);
-    } catch (const nlohmann::json::exception&) {
-      throw InputError(where + "expected one JSON object {\"type\":..,\"start\":s,\"end\":s}");
-    }
-    if (!j.is_object() || !j.contains("type") || !j["type"].is_string() || !j.contains("start") ||
-        !j["start"].is_number() || !j.contains("end") || !j["end"].is_number())
-      throw InputError(where + "expected {\"type\": string, \"start\": seconds, \"end\": seconds}");
-    faults_.push_back({j["type"].get<std::string>(), j["start"].get<double>(), j["end"].get<double>()});
+    faults_.push_back(parseFaultLine(s, std::string(dataset::kFaultsFile) + ":" + std::to_string(line) + ": "));
   }
 }
 

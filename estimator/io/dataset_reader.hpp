@@ -28,6 +28,10 @@ struct DatasetFault {
   double start_s = 0, end_s = 0;
 };
 
+/// One faults.jsonl line ({"type", "start", "end"}, s); throws InputError starting with `where`
+/// ("file:line: ") when it is not one.
+DatasetFault parseFaultLine(const std::string& text, const std::string& where);
+
 class DatasetReader {
  public:
   /// Opens and validates `dir`. Throws gf::InputError.

@@ -2,13 +2,23 @@
 
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 
 namespace gf {
 namespace ev {
 
+namespace {
+
+// The payload kinds, from Payload's alternatives (index 0 is "none").
+template <std::size_t... I>
+bool namesAlternative(const std::string& type, std::index_sequence<I...>) {
+  return ((type == std::variant_alternative_t<I + 1, Payload>::kType) || ...);
+}
+
+}  // namespace
+
 bool isTyped(const std::string& type) {
-  return type == Initialized::kType || type == Solver::kType || type == Reset::kType || type == GnssEpoch::kType ||
-         type == GnssSatelliteRejected::kType;
+  return namesAlternative(type, std::make_index_sequence<std::variant_size_v<Payload> - 1>{});
 }
 
 }  // namespace ev

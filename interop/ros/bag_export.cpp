@@ -76,7 +76,7 @@ void writeTruth(const DatasetReader& reader, rosbag::Bag& bag, const ExportOptio
 // The fault timeline and the per-frame truth labels, as their dataset files' lines, so a bag
 // replay can grade what the dataset can (faults stamped at their start, labels at 1 ns: they
 // are read whole before the stream).
-void writeTruthFiles(const std::string& dataset_dir, rosbag::Bag& bag, const ExportOptions& o, ExportStats& st) {
+void writeTruthFiles(const DatasetReader& reader, rosbag::Bag& bag, const ExportOptions& o, ExportStats& st) {
   const auto lines = [](const fs::path& p) {
     std::vector<std::string> out;
     std::ifstream in(p);
@@ -84,22 +84,21 @@ void writeTruthFiles(const std::string& dataset_dir, rosbag::Bag& bag, const Exp
       if (!l.empty()) out.push_back(l);
     return out;
   };
-  const fs::path faults = fs::path(dataset_dir) / dataset::kFaultsFile;
-  if (fs::exists(faults)) {
+  const fs::path faults = fs::path(reader.dir()) / dataset::kFaultsFile;
+  if (reader.hasFaultTimeline()) {
     // First a header line, so a timeline without faults is still a known (empty) timeline.
     const std::vector<std::string> rows = lines(faults);
     std_msgs::String head;
     head.data = nlohmann::json{{"fault_timeline", true}, {"faults", rows.size()}}.dump();
     bag.write(o.topics.faults, ros::TIME_MIN, head);
-    for (const std::string& l : rows) {
+    for (std::size_t k = 0; k < rows.size(); ++k) {  // line k is reader.faults()[k] (checked there)
       std_msgs::String m;
-      m.data = l;
-      const double start = nlohmann::json::parse(l).at("start").get<double>();  // checked by DatasetReader
-      bag.write(o.topics.faults, bagTime(toRosTime(toNs(std::max(0.0, start)))), m);
+      m.data = rows[k];
+      bag.write(o.topics.faults, bagTime(toRosTime(toNs(std::max(0.0, reader.faults()[k].start_s)))), m);
       ++st.faults;
     }
   }
-  const fs::path labels = fs::path(dataset_dir) / "labels.csv";
+  const fs::path labels = fs::path(reader.dir()) / "labels.csv";
   if (fs::exists(labels))
     for (const std::string& l : lines(labels)) {
       std_msgs::String m;
@@ -149,7 +148,7 @@ ExportStats exportDatasetToBag(const std::string& dataset_dir, const std::string
     writeDatasetGnssNav(dataset_dir, opts.nav_path, bag, opts.topics, gnss);
     writeMeasurements(reader, bag, opts, st, gnss);
     writeTruth(reader, bag, opts, st);
-    writeTruthFiles(dataset_dir, bag, opts, st);
+    writeTruthFiles(reader, bag, opts, st);
     st.gnss_meas = gnss.meas;
     st.gnss_ephem = gnss.ephem;
     st.gnss_glo_ephem = gnss.glo_ephem;

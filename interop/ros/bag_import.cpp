@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <optional>
+#include <utility>
 
 #include <geometry_msgs/PoseStamped.h>
 #include <nav_msgs/Odometry.h>
-#include <nlohmann/json.hpp>
 #include <sensor_msgs/Imu.h>
 #include <std_msgs/String.h>
 
@@ -79,19 +79,10 @@ void BagReader::Impl::readTruthTopics() {
   if (!detail::topicType(bag, name, t.faults).empty()) {
     detail::requireTopic(bag, name, t.faults, {"std_msgs/String"});
     has_faults = true;
+    bool header = true;  // the export's first line: {"fault_timeline": true, "faults": N}
     detail::forEachMessage<std_msgs::String>(bag, name, t.faults, [&](const std_msgs::String& m) {
-      nlohmann::json j;
-      try {
-        j = nlohmann::json::parse(m.data);
-      } catch (const nlohmann::json::exception&) {
-        j = nullptr;
-      }
-      if (j.is_object() && j.contains("fault_timeline")) return;  // the export's header line
-      if (!j.is_object() || !j.contains("type") || !j["type"].is_string() || !j.contains("start") ||
-          !j["start"].is_number() || !j.contains("end") || !j["end"].is_number())
-        throw InputError(name + ": topic '" + t.faults + "': expected {\"type\": string, \"start\": s, \"end\": s}, got '" +
-                         m.data + "'");
-      faults.push_back({j["type"].get<std::string>(), j["start"].get<double>(), j["end"].get<double>()});
+      if (std::exchange(header, false) && m.data.find("\"fault_timeline\"") != std::string::npos) return;
+      faults.push_back(parseFaultLine(m.data, name + ": topic '" + t.faults + "': "));
     });
   }
   if (!detail::topicType(bag, name, t.labels).empty()) {

@@ -9,9 +9,10 @@
 namespace gf {
 namespace {
 
-/// `r` unless the run lacks what it needs (`missing` non-empty): then not measured.
-CheckResult unless(const std::string& missing, const CheckResult& r) {
-  return missing.empty() ? r : notMeasured(r.name, r.bound, missing);
+/// The checks out[first..] are not measured when the run lacks what they need (`missing`).
+void notMeasuredFrom(std::vector<CheckResult>& out, std::size_t first, const std::string& missing) {
+  if (missing.empty()) return;
+  for (std::size_t k = first; k < out.size(); ++k) out[k] = notMeasured(out[k].name, out[k].bound, missing);
 }
 
 /// value <= bound, where an unmeasured value fails.
@@ -69,19 +70,18 @@ void outageChecks(const GnssCheck& c, const OutageFigures* o, const std::string&
                                              : fmt::format("outages graded {}, missed {}, not recovered {}", f.graded,
                                                            f.missed, f.not_recovered);
   const double early = f.early_tolerance_s;
+  const std::size_t first = out.size();
   // An event before its truth epoch (beyond one frame) is an early guess, not a fast detection.
-  const std::string missing = o ? f.error : "";  // no GNSS truth log: nothing to time against
   const auto notEarly = [&](const char* name, const Measured& v) {
     CheckResult r{name, toJson(v), -early, v && *v >= -early, ""};
     r.detail = v ? fmt::format("earliest delay {:.3f} s {} -{:.3f} s (one frame)", *v, r.passed ? ">=" : "<", early)
                  : "not measured";
     r.detail += " (" + why + ")";
-    out.push_back(unless(missing, r));
+    out.push_back(r);
   };
   if (c.degraded_within_s >= 0) {
     out.push_back(upperBound("gnss.degraded_within_s", f.entry_delay_max_s, c.degraded_within_s, "s"));
     out.back().detail += " (" + why + ")";
-    out.back() = unless(missing, out.back());
     notEarly("gnss.degraded_not_early", f.entry_delay_min_s);
     const bool measured = o && f.error.empty();
     CheckResult r{"gnss.degraded_false_events", measured ? nlohmann::json(f.degraded_outside_outages) : nlohmann::json(),
@@ -89,15 +89,16 @@ void outageChecks(const GnssCheck& c, const OutageFigures* o, const std::string&
     r.detail = measured ? fmt::format("{} gnss_degraded events outside every truth outage {} {}",
                                       f.degraded_outside_outages, r.passed ? "<=" : ">", c.degraded_false_max)
                         : "not measured (" + why + ")";
-    out.push_back(unless(missing, r));
+    out.push_back(r);
   }
-  if (c.recovered_within_s < 0) return;
-  // An outage that lasts to the run's end has no exit to time: exit_delay_max_s is empty and the
-  // check says "not measured" (fails), so a scenario that checks recovery must leave the outage.
-  out.push_back(upperBound("gnss.recovered_within_s", f.exit_delay_max_s, c.recovered_within_s, "s"));
-  out.back().detail += " (" + why + ")";
-  out.back() = unless(missing, out.back());
-  notEarly("gnss.recovered_not_early", f.exit_delay_min_s);
+  if (c.recovered_within_s >= 0) {
+    // An outage that lasts to the run's end has no exit to time: exit_delay_max_s is empty and the
+    // check says "not measured" (fails), so a scenario that checks recovery must leave the outage.
+    out.push_back(upperBound("gnss.recovered_within_s", f.exit_delay_max_s, c.recovered_within_s, "s"));
+    out.back().detail += " (" + why + ")";
+    notEarly("gnss.recovered_not_early", f.exit_delay_min_s);
+  }
+  notMeasuredFrom(out, first, o ? f.error : "");  // no GNSS truth log: nothing to time against
 }
 
 void gnssChecks(const GnssCheck& c, const RunMetrics& metrics, const BaselineTable& baselines,
@@ -105,19 +106,21 @@ void gnssChecks(const GnssCheck& c, const RunMetrics& metrics, const BaselineTab
   const GnssFigures* g = metrics.gnss ? &*metrics.gnss : nullptr;
   const std::string none = "no metrics.gnss: GNSS off in the simulator";
   const std::string no_truth = g ? g->missing : "";
+  std::size_t first = out.size();
   if (c.lowspeed_gated_min >= 0) {
     const std::string slow = !g ? none
                                 : fmt::format("{} of {} epochs with truth speed < {:g} m/s (fusion running) gated",
                                               g->lowspeed.slow_gated, g->lowspeed.slow_epochs, c.lowspeed_mps);
-    out.push_back(unless(no_truth, lowerBound("gnss.lowspeed_gated_share", g ? g->lowspeed.lowspeed_gated_share : Measured(),
-                                              c.lowspeed_gated_min, slow)));
+    out.push_back(lowerBound("gnss.lowspeed_gated_share", g ? g->lowspeed.lowspeed_gated_share : Measured(),
+                             c.lowspeed_gated_min, slow));
   }
   if (c.fast_gated_max >= 0) {
     out.push_back(upperBound("gnss.fast_gated_share", g ? g->lowspeed.fast_gated_share : Measured(), c.fast_gated_max, ""));
     out.back().detail += g ? fmt::format("({} of {} faster epochs gated)", g->lowspeed.fast_gated, g->lowspeed.fast_epochs)
                            : "(" + none + ")";
-    out.back() = unless(no_truth, out.back());
   }
+  notMeasuredFrom(out, first, no_truth);
+  first = out.size();
   const auto nlosWhy = [&] {
     return !g                     ? none
            : !g->nlos.error.empty() ? g->nlos.error
@@ -125,34 +128,36 @@ void gnssChecks(const GnssCheck& c, const RunMetrics& metrics, const BaselineTab
                                                   g->nlos.rejected, g->nlos.sat_epochs);
   };
   if (c.nlos_rejected_min >= 0)
-    out.push_back(unless(g ? g->nlos.error : "", lowerBound("gnss.nlos_rejected_share",
-                                                            g ? g->nlos.nlos_rejected_share : Measured(),
-                                                            c.nlos_rejected_min, nlosWhy())));
+    out.push_back(lowerBound("gnss.nlos_rejected_share", g ? g->nlos.nlos_rejected_share : Measured(),
+                             c.nlos_rejected_min, nlosWhy()));
   if (c.los_rejected_max >= 0) {
     out.push_back(upperBound("gnss.los_rejected_share", g ? g->nlos.los_rejected_share : Measured(), c.los_rejected_max, ""));
     out.back().detail += g && g->nlos.error.empty()
                              ? fmt::format("({} of {} line-of-sight satellite-epochs rejected)", g->nlos.los_rejected,
                                            g->nlos.los_sat_epochs)
                              : "(" + nlosWhy() + ")";
-    out.back() = unless(g ? g->nlos.error : "", out.back());
   }
+  notMeasuredFrom(out, first, g ? g->nlos.error : "");
   outageChecks(c, g ? &g->outage : nullptr, none, out);
+  first = out.size();
   for (const auto& b : c.enu_must_beat) {  // an estimator variant's ENU trajectory is "<name>_enu"
     const auto it = baselines.count(b + "_enu") ? baselines.find(b + "_enu") : baselines.find(b);
     const Measured theirs = it != baselines.end() && it->second.enu ? it->second.enu->ate_rmse_m : Measured();
-    out.push_back(unless(metrics.enu ? metrics.enu->missing : "",
-                         lowerThan("gnss.enu_beats." + b, metrics.enuRmse(), theirs, "ENU RMSE [m]", b)));
+    out.push_back(lowerThan("gnss.enu_beats." + b, metrics.enuRmse(), theirs, "ENU RMSE [m]", b));
   }
+  notMeasuredFrom(out, first, metrics.enu ? metrics.enu->missing : "");
+  first = out.size();
   for (const auto& b : c.growth_must_beat) {
     const bool has = g && g->growth;
-    out.push_back(unless(no_truth, lowerThan("gnss.growth_beats." + b, has ? g->growth->estimator : Measured(),
-                                             has ? baselineValue(g->growth->baselines, b) : Measured(),
-                                             "horizontal ENU error growth over the window [m]", b)));
+    out.push_back(lowerThan("gnss.growth_beats." + b, has ? g->growth->estimator : Measured(),
+                            has ? baselineValue(g->growth->baselines, b) : Measured(),
+                            "horizontal ENU error growth over the window [m]", b));
   }
   for (const auto& b : c.drift_must_beat)
-    out.push_back(unless(no_truth, lowerThan("gnss.drift_beats." + b, g ? g->enu_drift.estimator : Measured(),
-                                             g ? baselineValue(g->enu_drift.baselines, b) : Measured(),
-                                             "horizontal ENU drift [% of distance]", b)));
+    out.push_back(lowerThan("gnss.drift_beats." + b, g ? g->enu_drift.estimator : Measured(),
+                            g ? baselineValue(g->enu_drift.baselines, b) : Measured(),
+                            "horizontal ENU drift [% of distance]", b));
+  notMeasuredFrom(out, first, no_truth);
 }
 
 void detectionChecks(const DetectionSpec& d, const DetectionResult* det, std::vector<CheckResult>& out) {
@@ -183,7 +188,7 @@ void detectionChecks(const DetectionSpec& d, const DetectionResult* det, std::ve
         upperBound(base + ".false_events_per_min", measured(r0.false_events_per_min), d.false_events_per_min_max, "/min"));
     out.back().detail += det ? fmt::format(" ({} flagged spans outside the truth)", r0.false_events) : " (not graded)";
   }
-  for (std::size_t k = first; k < out.size(); ++k) out[k] = unless(r0.missing, out[k]);
+  notMeasuredFrom(out, first, r0.missing);
 }
 
 }  // namespace
@@ -202,11 +207,11 @@ std::vector<CheckResult> evaluateChecks(const Checks& checks, const RunMetrics& 
   if (a.drift_pct_max >= 0) out.push_back(upperBound("accuracy.drift_pct", acc.drift_pct, a.drift_pct_max, "%"));
   if (a.ate_pct_max >= 0) out.push_back(upperBound("accuracy.ate_pct", acc.ate_pct, a.ate_pct_max, "%"));
   if (a.rpe_1m_max >= 0) out.push_back(upperBound("accuracy.rpe_1m_m", acc.rpe("rpe_1m_m"), a.rpe_1m_max, "m"));
-  if (a.enu_rmse_max >= 0)
-    out.push_back(unless(metrics.enu ? metrics.enu->missing : "",
-                         upperBound("accuracy.enu_rmse_m", metrics.enuRmse(), a.enu_rmse_max, "m")));
-  for (auto& r : out)
-    if (r.name != "accuracy.enu_rmse_m") r = unless(acc.missing, r);
+  notMeasuredFrom(out, 0, acc.missing);
+  if (a.enu_rmse_max >= 0) {
+    out.push_back(upperBound("accuracy.enu_rmse_m", metrics.enuRmse(), a.enu_rmse_max, "m"));
+    notMeasuredFrom(out, out.size() - 1, metrics.enu ? metrics.enu->missing : "");
+  }
   if (acc.ill_posed)  // said beside every aligned figure
     for (auto& r : out)
       if (r.name.rfind("accuracy.", 0) == 0 && r.name != "accuracy.enu_rmse_m")
@@ -227,20 +232,20 @@ std::vector<CheckResult> evaluateChecks(const Checks& checks, const RunMetrics& 
     CheckResult r = upperBound("visual_rejoin.delay_s", v.delay_s, checks.visual_rejoin.within_s, "s");
     if (!v.reason.empty()) r.detail += ": " + v.reason;
     else r.detail += " after the " + checks.visual_rejoin.after + " fault";
-    out.push_back(unless(v.missing, r));
+    out.push_back(r);
+    notMeasuredFrom(out, out.size() - 1, v.missing);
   }
   for (const auto& d : checks.detections) {
     const auto it = metrics.detections.find(d.key());
     detectionChecks(d, it == metrics.detections.end() ? nullptr : &it->second, out);
   }
+  const std::size_t beats = out.size();
   for (const auto& name : checks.baselines.must_beat) {
     const Measured& ours = acc.ate_rmse_m;
     CheckResult r{"beats." + name, toJson(ours), nullptr, false, ""};
     const auto it = baselines.find(name);
     const Measured theirs = it == baselines.end() ? Measured() : it->second.local.ate_rmse_m;
-    if (!acc.missing.empty()) {
-      r = notMeasured(r.name, nullptr, acc.missing);
-    } else if (!theirs) {
+    if (!theirs) {
       r = notMeasured(r.name, nullptr,
                       it == baselines.end() ? "baseline '" + name + "' did not run"
                                             : "baseline '" + name + "' has no ATE (" + it->second.local.eval_error + ")");
@@ -255,6 +260,7 @@ std::vector<CheckResult> evaluateChecks(const Checks& checks, const RunMetrics& 
     }
     out.push_back(r);
   }
+  notMeasuredFrom(out, beats, acc.missing);  // no ground truth: nothing to compare on either side
   gnssChecks(checks.gnss, metrics, baselines, out);
   dynamicFeatureChecks(checks.dynamic_features, metrics.dynamic, out);
   for (const auto& b : checks.regression) {  // after the checks they name, for this run's variant

@@ -60,11 +60,10 @@ Windows detectionTruth(const std::string& truth, const RunRecord& rec, std::stri
     if (rec.labels.empty()) missing = "detection truth '" + truth + "' needs labels.csv (a live sim run or a dataset with labels)";
     return labelWindows(rec.labels, truth);
   }
-  if (truth == "stationary") {
-    if (rec.truth.empty()) missing = "truth 'stationary' needs ground truth";
-  } else if (!rec.fault_timeline) {
+  if (truth == "stationary" && rec.truth.empty()) missing = "truth 'stationary' needs ground truth";
+  if (truth != "stationary" && !rec.fault_timeline)
     missing = "no fault timeline in the source (faults.jsonl or a bag's fault topic)";
-  }
+  if (!missing.empty()) return {};
   Windows declared = truthWindows(truth, rec.faults, rec.still_windows);
   if (!sim::isPhysicalFault(truth) || rec.labels.empty()) return declared;
   return intersect(declared, labelWindows(rec.labels, "wheel_invalid"));

@@ -183,6 +183,7 @@ TEST(RinexEvents, MalformedStillFailsWithFileAndLine) {
               7, "ends inside");
   // A flag-0 epoch with a blank date is not an event: malformed.
   expectError(h + std::string(28, ' ') + "0  1G01\n" + obs2({2.1e7, 0, 45}), 6, "malformed epoch line");
+  EXPECT_FALSE(::testing::Test::HasFailure());
 }
 
 }  // namespace
