@@ -31,6 +31,8 @@ packages=(
   # for the gnss_comm messages; Debian's rosbag headers also need the ROS 2 pluginlib deps below.
   ros-core-dev librosbag-dev python3-rosbag libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev
   libcv-bridge-dev python3-genmsg python3-gencpp librcpputils-dev librcutils-dev libament-index-cpp-dev
+  # Sweeps on a scheduler (tools/slurm_test.sh starts a one-node cluster) and CPU profiles.
+  slurm-wlm munge linux-perf
 )
 missing=()
 for p in "${packages[@]}"; do

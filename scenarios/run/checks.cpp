@@ -12,12 +12,17 @@ namespace {
 /// The checks out[first..] are not measured when the run lacks what they need (`missing`).
 void notMeasuredFrom(std::vector<CheckResult>& out, std::size_t first, const std::string& missing) {
   if (missing.empty()) return;
-  for (std::size_t k = first; k < out.size(); ++k) out[k] = notMeasured(out[k].name, out[k].bound, missing);
+  for (std::size_t k = first; k < out.size(); ++k) {
+    const std::string better = out[k].better;
+    out[k] = notMeasured(out[k].name, out[k].bound, missing);
+    out[k].better = better;
+  }
 }
 
 /// value <= bound, where an unmeasured value fails.
 CheckResult upperBound(const std::string& name, const Measured& value, double bound, const std::string& unit) {
   CheckResult r{name, toJson(value), bound, false, ""};
+  r.better = "lower";
   if (!value) {
     r.detail = "not measured (null)";
     return r;
@@ -30,6 +35,7 @@ CheckResult upperBound(const std::string& name, const Measured& value, double bo
 /// value >= bound, where an unmeasured value fails; `counts` explains the share.
 CheckResult lowerBound(const std::string& name, const Measured& value, double bound, const std::string& counts) {
   CheckResult r{name, toJson(value), bound, false, ""};
+  r.better = "higher";
   if (!value) {
     r.detail = "not measurable (" + counts + ")";
     return r;
@@ -44,7 +50,12 @@ CheckResult lowerBound(const std::string& name, const Measured& value, double bo
 CheckResult lowerThan(const std::string& name, const Measured& ours, const Measured& theirs, const std::string& what,
                       const std::string& base) {
   CheckResult r{name, toJson(ours), toJson(theirs), false, ""};
-  if (!theirs) return notMeasured(name, nullptr, "baseline '" + base + "' has no " + what + " (not run, or not measurable)");
+  r.better = "lower";
+  if (!theirs) {
+    r = notMeasured(name, nullptr, "baseline '" + base + "' has no " + what + " (not run, or not measurable)");
+    r.better = "lower";
+    return r;
+  }
   if (!ours) r.detail = "no " + what + " for the estimator";
   else {
     r.passed = *ours < *theirs;
@@ -74,6 +85,7 @@ void outageChecks(const GnssCheck& c, const OutageFigures* o, const std::string&
   // An event before its truth epoch (beyond one frame) is an early guess, not a fast detection.
   const auto notEarly = [&](const char* name, const Measured& v) {
     CheckResult r{name, toJson(v), -early, v && *v >= -early, ""};
+    r.better = "higher";
     r.detail = v ? fmt::format("earliest delay {:.3f} s {} -{:.3f} s (one frame)", *v, r.passed ? ">=" : "<", early)
                  : "not measured";
     r.detail += " (" + why + ")";
@@ -86,6 +98,7 @@ void outageChecks(const GnssCheck& c, const OutageFigures* o, const std::string&
     const bool measured = o && f.error.empty();
     CheckResult r{"gnss.degraded_false_events", measured ? nlohmann::json(f.degraded_outside_outages) : nlohmann::json(),
                   c.degraded_false_max, measured && f.degraded_outside_outages <= c.degraded_false_max, ""};
+    r.better = "lower";
     r.detail = measured ? fmt::format("{} gnss_degraded events outside every truth outage {} {}",
                                       f.degraded_outside_outages, r.passed ? "<=" : ">", c.degraded_false_max)
                         : "not measured (" + why + ")";
@@ -168,6 +181,7 @@ void detectionChecks(const DetectionSpec& d, const DetectionResult* det, std::ve
   const auto lower = [&](const char* what, double v, double bound) {
     const Measured m = det ? ratio(v) : Measured();
     CheckResult r{base + "." + what, toJson(m), bound, m && *m >= bound, ""};
+    r.better = "higher";
     r.detail = m ? fmt::format("{:.3f} {} {:.3f}", *m, r.passed ? ">=" : "<", bound) : std::string("not measured");
     out.push_back(r);
   };
@@ -244,12 +258,14 @@ std::vector<CheckResult> evaluateChecks(const Checks& checks, const RunMetrics& 
   for (const auto& name : checks.baselines.must_beat) {
     const Measured& ours = acc.ate_rmse_m;
     CheckResult r{"beats." + name, toJson(ours), nullptr, false, ""};
+    r.better = "lower";
     const auto it = baselines.find(name);
     const Measured theirs = it == baselines.end() ? Measured() : it->second.local.ate_rmse_m;
     if (!theirs) {
       r = notMeasured(r.name, nullptr,
                       it == baselines.end() ? "baseline '" + name + "' did not run"
                                             : "baseline '" + name + "' has no ATE (" + it->second.local.eval_error + ")");
+      r.better = "lower";
     } else if (!ours) {
       r.detail = "no ATE for the estimator";
     } else {
@@ -268,12 +284,14 @@ std::vector<CheckResult> evaluateChecks(const Checks& checks, const RunMetrics& 
     if ((b.variant == "quick") != checks.quick_run) continue;
     const auto it = std::find_if(out.begin(), out.end(), [&](const CheckResult& c) { return c.name == b.check; });
     if (it == out.end()) {
-      out.push_back({b.check + ".regression", nullptr, b.max, false, "no check named '" + b.check + "' in this scenario"});
+      out.push_back({b.check + ".regression", nullptr, b.max, false, "no check named '" + b.check + "' in this scenario",
+                     true, "lower"});
       continue;
     }
     const Measured v = it->value.is_number() ? Measured(it->value.get<double>()) : Measured();
     if (!it->measured) {
       out.push_back(notMeasured(b.check + ".regression", b.max, "'" + b.check + "' is not measured"));
+      out.back().better = "lower";
       continue;
     }
     out.push_back(upperBound(b.check + ".regression", v, b.max, ""));

@@ -21,12 +21,17 @@ struct CheckResult {
   // timeline, masks, a baseline that did not run): neither passed nor failed, said in detail.
   // An estimator that gives nothing to grade (never initialized, no trajectory) is measured: it fails.
   bool measured = true;
+  // Which way the value improves, "lower" or "higher" ("" for a word such as init.mode):
+  // `groundfusion compare` needs it to call a change between two versions better or worse.
+  std::string better = {};
 
   /// "passed", "failed" or "not_measured".
   const char* status() const { return !measured ? "not_measured" : passed ? "passed" : "failed"; }
   nlohmann::json toJson() const {
-    return {{"name", name}, {"value", value}, {"bound", bound}, {"passed", passed}, {"status", status()},
-            {"detail", detail}};
+    nlohmann::json j = {{"name", name},     {"value", value},   {"bound", bound},
+                        {"passed", passed}, {"status", status()}, {"detail", detail}};
+    if (!better.empty()) j["better"] = better;
+    return j;
   }
 };
 

@@ -152,8 +152,10 @@ void dynamicFeatureChecks(const DynamicFeaturesCheck& c, const std::optional<Dyn
   const auto bound = [&](const char* metric, const char* group, const Measured& v, int removed, int in_solve,
                          double b, bool lower) {
     CheckResult r{std::string("dynamic_features.") + metric, toJson(v), b, false, ""};
+    r.better = lower ? "higher" : "lower";
     if (d && !d->error.empty()) {  // no walker masks to grade against
       out.push_back(notMeasured(r.name, b, d->error));
+      out.back().better = r.better;
       return;
     }
     const std::string counts = fmt::format("{} of {} {} tracks that reached the solve removed", removed, in_solve, group);

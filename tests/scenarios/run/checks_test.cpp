@@ -1,6 +1,8 @@
 #include "scenarios/run/checks.hpp"
 #include "tests/scenarios/run/own_checks.hpp"
 
+#include <map>
+
 #include <gtest/gtest.h>
 
 #include "scenarios/run/metrics.hpp"
@@ -114,6 +116,34 @@ TEST(Checks, RegressionBoundFollowsTheNamedCheck) {
   EXPECT_NE(r[2].detail.find("no check named 'accuracy.drift_pct'"), std::string::npos) << r[2].detail;
   c.quick_run = true;  // a full-size figure does not bound the quick variant
   EXPECT_EQ(test::ownChecks(c, test::withAte(0.05)).size(), 1u);
+}
+
+TEST(Checks, EveryNumericCheckSaysWhichWayIsBetter) {
+  Checks c;
+  c.accuracy.ate_rmse_max = 0.1;
+  c.init.mode = "visual";
+  c.baselines.must_beat = {"wheel_odometry"};
+  DetectionSpec d;
+  d.truth = "wheel_invalid";
+  d.event = "wheel_anomaly";
+  d.recall_min = 0.9;
+  d.false_events_per_min_max = 1.0;
+  c.detections.push_back(d);
+  RunMetrics m = test::withAte(0.05);
+  m.detections[d.key()] = DetectionResult{};
+  const auto r = test::ownChecks(c, m, {{"wheel_odometry", test::baseline(0.2)}});
+  std::map<std::string, std::string> better;
+  for (const auto& x : r) better[x.name] = x.toJson().value("better", "");
+  EXPECT_EQ(better["accuracy.ate_rmse_m"], "lower");
+  EXPECT_EQ(better["init.mode"], "");  // a word has no direction
+  EXPECT_EQ(better["beats.wheel_odometry"], "lower");
+  EXPECT_EQ(better["detect." + d.key() + ".recall"], "higher");
+  EXPECT_EQ(better["detect." + d.key() + ".false_events_per_min"], "lower");
+  EXPECT_EQ(evaluateChecks(c, m, {}).back().better, "higher");  // coverage
+  // Not measured keeps the direction, so two versions still line up.
+  RunMetrics real;
+  real.accuracy.eval_error = real.accuracy.missing = "no ground truth";
+  EXPECT_EQ(test::ownChecks(c, real)[0].better, "lower");
 }
 
 TEST(Checks, MissingReferenceIsNotMeasuredMissingOutputFails) {
