@@ -24,6 +24,15 @@ SuiteEntry loadSuiteEntry(const std::string& file, const std::string& run_dir, i
   return e;
 }
 
+int finishedExitCode(const nlohmann::json& results) {
+  if (!results.is_object() || !results.contains("checks") || !results.contains("passed") ||
+      !results["passed"].is_boolean())
+    return -1;
+  if (results.contains("validity") && results["validity"].is_object() && results["validity"].value("valid", true) == false)
+    return 2;
+  return results["passed"].get<bool>() ? 0 : 1;
+}
+
 std::string xmlEscape(const std::string& s) {
   std::string o;
   for (char c : s) {

@@ -44,14 +44,6 @@ std::vector<std::string> scenarioFiles(const std::vector<std::string>& inputs) {
   return files;
 }
 
-/// Exit code of a finished run from its results.json (resumed Monte-Carlo runs); -1 when the
-/// folder held no complete results (results.json is written last).
-int finishedExitCode(const SuiteEntry& e) {
-  if (!e.results.is_object() || !e.results.contains("checks") || !e.results.contains("passed")) return -1;
-  if (e.results.contains("validity") && e.results["validity"]["valid"] == false) return 2;
-  return e.results["passed"].get<bool>() ? 0 : 1;
-}
-
 /// `suite --seeds N`: every scenario on N seeds (its own, then the next N-1), one run folder per
 /// seed, and the Monte-Carlo summary beside the usual one (which lists every run). Resumable: a
 /// run whose folder holds a complete results.json is not run again.
@@ -69,7 +61,7 @@ int runMonteCarlo(const SuiteArgs& a, const std::vector<std::string>& files) {
       for (const auto& x : a.sets) { r.args.push_back("--set"); r.args.push_back(x); }
       fs::create_directories(fs::path(dir).parent_path());
       entries.push_back({loadSuiteEntry(file, dir, 0), seed});
-      const int done = finishedExitCode(entries.back().run);
+      const int done = finishedExitCode(entries.back().run.results);
       if (done >= 0) {
         entries.back().run.exit_code = done;
         continue;
