@@ -120,7 +120,7 @@ void writeSuiteSummary(const std::string& out_dir, const std::vector<SuiteEntry>
                        double wall_s, int jobs) {
   nlohmann::json j = {{"wall_s", wall_s}, {"jobs", jobs}, {"runs", nlohmann::json::array()}};
   for (const auto& e : entries)
-    j["runs"].push_back({{"file", e.file}, {"exit_code", e.exit_code}, {"results", e.results}});
+    j["runs"].push_back({{"file", e.file}, {"run_dir", e.run_dir}, {"exit_code", e.exit_code}, {"results", e.results}});
   writeFileAtomically(out_dir + "/summary.json", [&](std::ostream& o) { o << j.dump(2) << "\n"; });
   writeFileAtomically(out_dir + "/junit.xml", [&](std::ostream& o) { o << junit(entries); });
   writeFileAtomically(out_dir + "/summary.md", [&](std::ostream& o) { o << markdown(entries, wall_s, jobs); });

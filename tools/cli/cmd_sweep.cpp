@@ -14,10 +14,10 @@
 #include "scenarios/core/scenario.hpp"
 #include "scenarios/report/suite_summary.hpp"
 #include "scenarios/report/sweep_plan.hpp"
+#include "scenarios/report/sweep_slurm.hpp"
 #include "scenarios/report/sweep_summary.hpp"
 #include "tools/cli/child_runs.hpp"
 #include "tools/cli/commands.hpp"
-#include "tools/cli/slurm_script.hpp"
 
 namespace gf::cli {
 namespace fs = std::filesystem;

@@ -1,4 +1,4 @@
-#include "tools/cli/slurm_script.hpp"
+#include "scenarios/report/sweep_slurm.hpp"
 
 #include <cstdio>
 #include <regex>
@@ -8,7 +8,7 @@
 
 #include "estimator/io/strict_yaml.hpp"
 
-namespace gf::cli {
+namespace gf {
 namespace {
 
 /// #SBATCH lines are not shell: a path there cannot be quoted, and '%' is a filename pattern.
@@ -99,4 +99,4 @@ std::string submitSbatch(const std::string& script, const std::vector<std::strin
   return id;
 }
 
-}  // namespace gf::cli
+}  // namespace gf

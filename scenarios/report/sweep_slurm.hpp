@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace gf::cli {
+namespace gf {
 
 struct SlurmOptions {
   int array_size = 0;         // shards = array tasks; 0: one per run, at most 64
@@ -37,4 +37,4 @@ std::string mergeScript(const SlurmJob& job, const SlurmOptions& o);
 /// sbatch's own message when it fails.
 std::string submitSbatch(const std::string& script, const std::vector<std::string>& extra);
 
-}  // namespace gf::cli
+}  // namespace gf

@@ -1,0 +1,59 @@
+// A/B comparison of two estimator versions or configurations over the same scenarios and seeds
+// (`groundfusion compare A_DIR B_DIR`): per scenario and figure, mean ± std of A and B, the
+// paired difference and its significance (Wilcoxon signed-rank over seeds; McNemar for the
+// pass/fail verdict), and a verdict. The testbed's CI use: exit 1 when a gating figure got
+// significantly worse.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "scenarios/report/montecarlo_summary.hpp"
+
+namespace gf {
+
+/// One run of either side, from a suite's summary.json or a sweep's sweep.json.
+struct CompareRun {
+  std::string group;  // what pairs across A and B: the scenario (and sweep combination index)
+  std::string label;  // shown: the scenario and, for a sweep, its combination
+  int seed = 0;
+  int exit_code = 0;
+  nlohmann::json results;  // results.json, null when the run gave none
+};
+
+/// Reads DIR/summary.json (`suite`, also `--seeds N`) or DIR/sweep.json (`sweep`, also after
+/// `sweep merge`); throws InputError naming the file and entry otherwise.
+std::vector<CompareRun> readCompareRuns(const std::string& dir);
+
+struct CompareOptions {
+  double alpha = 0.05;       // significance level, family-wise over the gating figures (Holm)
+  double min_effect = 0.0;   // a change smaller than this share of |mean A| is no change
+};
+
+struct CompareRow {
+  std::string group, label, figure;
+  bool gating = false;       // a check (or the pass verdict) of a gating scenario
+  std::string better;        // "lower" / "higher"
+  int pairs = 0;             // seeds with the figure on both sides
+  Spread a, b;
+  double mean_diff = 0;      // mean of B - A over the pairs
+  double p = 1, p_holm = 1;  // p_holm: adjusted over the gating rows (= p for the others)
+  std::string verdict;       // "better", "worse", "no significant change", "not measured"
+};
+
+struct CompareResult {
+  std::vector<CompareRow> rows;
+  std::vector<std::string> notes;  // unpaired runs, groups on one side only
+  bool any_gating_worse = false;
+};
+
+CompareResult compareRuns(const std::vector<CompareRun>& a, const std::vector<CompareRun>& b, const CompareOptions& o);
+
+std::string compareMarkdown(const CompareResult& r, const CompareOptions& o, const std::string& a_dir,
+                            const std::string& b_dir);
+nlohmann::json compareJson(const CompareResult& r, const CompareOptions& o, const std::string& a_dir,
+                           const std::string& b_dir);
+
+}  // namespace gf
