@@ -83,6 +83,15 @@ add_test(NAME scenario.invalid_runs
 set_tests_properties(scenario.invalid_runs PROPERTIES LABELS scenario TIMEOUT 600
                      ENVIRONMENT "GF_DATA_DIR=${CMAKE_SOURCE_DIR}")
 
+# Sweeps on a real one-node Slurm cluster (#32): a 4-shard array + merge equals the unsharded
+# sweep, and a cancelled task's rerun completes the merge (label `cluster`, ~1-2 min; in the
+# default CI, tools/run_tests.sh). Skipped (77) without root or the slurm-wlm/munge packages.
+add_test(NAME cluster.slurm_sweep
+         COMMAND bash ${CMAKE_SOURCE_DIR}/tools/slurm_test.sh $<TARGET_FILE:groundfusion>
+                 ${CMAKE_BINARY_DIR}/runs/slurm_test)
+set_tests_properties(cluster.slurm_sweep PROPERTIES LABELS cluster TIMEOUT 900 SKIP_RETURN_CODE 77
+                     ENVIRONMENT "GF_DATA_DIR=${CMAKE_SOURCE_DIR}")
+
 # Monte-Carlo gates (label `montecarlo`, not in the default CI; hours on 2 cores): every
 # scenario at full size on 10 seeds; a gating scenario must pass on >= 9 of them.
 add_test(NAME montecarlo.full

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Set up (packages + Release build with -Werror), then run the whole default test suite:
-#   1. unit tests + quick gating scenarios (CTest labels `unit` and `scenario`), Release build;
+#   1. unit tests, quick gating scenarios and the one-node Slurm sweep (CTest labels `unit`,
+#      `scenario` and `cluster`), Release build;
 #   2. clang-tidy (.clang-tidy) on the .cpp files changed in HEAD~1..HEAD (tools/clang_tidy.sh);
 #   3. unit tests again under AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/), and
 #      one short office3 run (6 s, 160x120) there: a sanitizer report aborts it (exit code > 1).
@@ -14,7 +15,7 @@ export ASAN_OPTIONS=detect_leaks=0:abort_on_error=1
 
 start=$(date +%s)
 bash "$here/tools/setup.sh"
-ctest --test-dir "$here/build" -L '^(unit|scenario)$' --output-on-failure --timeout 900 -j 2 \
+ctest --test-dir "$here/build" -L '^(unit|scenario|cluster)$' --output-on-failure --timeout 900 -j 2 \
       --output-junit "$here/build/ctest-junit.xml"
 t0=$(date +%s)
 bash "$here/tools/clang_tidy.sh" --since HEAD~1

@@ -158,6 +158,7 @@ CompareRow numericRow(const Paired& g, const std::string& name, const std::strin
     vb.push_back(y);
     d.push_back(y - x);
   }
+  row.diffs = d;
   row.pairs = static_cast<int>(d.size());
   row.a = spreadOf(va);
   row.b = spreadOf(vb);
@@ -185,6 +186,7 @@ CompareRow passRow(const Paired& g) {
     only_b += pb && !pa;
     va.push_back(pa);
     vb.push_back(pb);
+    row.diffs.push_back(double(pb) - double(pa));
   }
   row.pairs = static_cast<int>(va.size());
   row.a = spreadOf(va);
@@ -246,13 +248,32 @@ CompareResult compareRuns(const std::vector<CompareRun>& a, const std::vector<Co
             if (seen.insert(f.name).second) figs.emplace_back(f.name, f);
     for (const auto& [name, f] : figs) res.rows.push_back(numericRow(g, name, f.better, f.check));
   }
+  // The family: one test per distinct (scenario, paired differences) among the gating rows.
+  std::map<std::pair<std::string, std::vector<double>>, std::size_t> test_of;
   std::vector<double> gp;
-  for (const auto& r : res.rows)
-    if (r.gating) gp.push_back(r.p);
+  std::vector<std::size_t> member(res.rows.size(), 0);
+  int most_pairs = 0;
+  for (std::size_t i = 0; i < res.rows.size(); ++i) {
+    const CompareRow& r = res.rows[i];
+    if (!r.gating) continue;
+    const auto [it, fresh] = test_of.emplace(std::make_pair(r.group, r.diffs), gp.size());
+    if (fresh) gp.push_back(r.p);
+    member[i] = it->second;
+    most_pairs = std::max(most_pairs, r.pairs);
+  }
+  res.family = static_cast<int>(gp.size());
   const auto adj = holmAdjust(gp);
-  std::size_t k = 0;
-  for (auto& r : res.rows) {
-    r.p_holm = r.gating ? adj[k++] : r.p;
+  // Holm's first step needs p < alpha / m, and with n pairs the smallest exact p is 2 / 2^n.
+  if (res.family > 0 && std::ldexp(2.0, -most_pairs) * res.family >= o.alpha) {
+    res.underpowered = true;
+    const int need = static_cast<int>(std::ceil(std::log2(2.0 * res.family / o.alpha)));
+    res.notes.push_back(fmt::format("with {} paired seeds and {} distinct gating figures no change can reach level {} "
+                                    "(the smallest exact p is 2/2^{}): not measured; run at least {} seeds",
+                                    most_pairs, res.family, o.alpha, most_pairs, need));
+  }
+  for (std::size_t i = 0; i < res.rows.size(); ++i) {
+    CompareRow& r = res.rows[i];
+    r.p_holm = r.gating ? adj[member[i]] : r.p;
     if (r.verdict != "+" && r.verdict != "-") continue;
     const bool up = r.verdict == "+";
     const bool big = std::fabs(r.mean_diff) >= o.min_effect * std::fabs(r.a.mean);
@@ -277,11 +298,13 @@ std::string compareMarkdown(const CompareResult& r, const CompareOptions& o, con
   std::ostringstream md;
   md << "# A/B comparison\n\nA: `" << a_dir << "`; B: `" << b_dir << "`. Runs pair up by seed (same seed, same "
      << "sensor data). Each figure: the two-sided exact Wilcoxon signed-rank test on B − A over the pairs; the "
-     << "pass verdict: the exact McNemar test. Level " << o.alpha << ", family-wise over the " << gating
-     << " gating figures (the checks and pass verdicts of gating scenarios) by Holm's method; other figures are "
-     << "judged on their own p."
+     << "pass verdict: the exact McNemar test. Level " << o.alpha << ", family-wise by Holm's method over the "
+     << r.family << " distinct tests among the " << gating << " gating figures (the checks and pass verdicts of "
+     << "gating scenarios; figures of a scenario with the same paired differences are one test); other figures "
+     << "are judged on their own p."
      << (o.min_effect > 0 ? fmt::format(" A change below {:g} % of |mean A| is no change.", 100 * o.min_effect) : "")
-     << "\n\n**" << (r.any_gating_worse ? "Worse" : "Not worse") << "**: " << worse << " gating figures significantly "
+     << "\n\n**" << (r.any_gating_worse ? "Worse" : r.underpowered ? "Not measured (too few seeds, see the notes)" : "Not worse")
+     << "**: " << worse << " gating figures significantly "
      << "worse, " << better << " better.\n";
   std::string group;
   for (const auto& row : r.rows) {
@@ -296,7 +319,7 @@ std::string compareMarkdown(const CompareResult& r, const CompareOptions& o, con
                       row.verdict == "worse" || row.verdict == "better" ? "**" + row.verdict + "**" : row.verdict);
   }
   if (!r.notes.empty()) {
-    md << "\n## Not paired\n\n";
+    md << "\n## Notes\n\n";
     for (const auto& n : r.notes) md << "- " << n << "\n";
   }
   return md.str();
@@ -313,7 +336,8 @@ nlohmann::json compareJson(const CompareResult& r, const CompareOptions& o, cons
                     {"pairs", row.pairs}, {"a", spread(row.a)}, {"b", spread(row.b)}, {"mean_diff", row.mean_diff},
                     {"p", row.p}, {"p_holm", row.p_holm}, {"verdict", row.verdict}});
   return {{"a", a_dir}, {"b", b_dir}, {"alpha", o.alpha}, {"min_effect", o.min_effect},
-          {"any_gating_worse", r.any_gating_worse}, {"rows", rows}, {"notes", r.notes}};
+          {"any_gating_worse", r.any_gating_worse}, {"family", r.family},
+          {"underpowered", r.underpowered}, {"rows", rows}, {"notes", r.notes}};
 }
 
 }  // namespace gf

@@ -28,7 +28,10 @@ struct CompareRun {
 std::vector<CompareRun> readCompareRuns(const std::string& dir);
 
 struct CompareOptions {
-  double alpha = 0.05;       // significance level, family-wise over the gating figures (Holm)
+  // Significance level, family-wise (Holm) over the distinct gating figures: figures of one
+  // scenario with the same paired differences (the ATE check, beats.* and its regression bound
+  // are one number) are one test.
+  double alpha = 0.05;
   double min_effect = 0.0;   // a change smaller than this share of |mean A| is no change
 };
 
@@ -41,11 +44,14 @@ struct CompareRow {
   double mean_diff = 0;      // mean of B - A over the pairs
   double p = 1, p_holm = 1;  // p_holm: adjusted over the gating rows (= p for the others)
   std::string verdict;       // "better", "worse", "no significant change", "not measured"
+  std::vector<double> diffs; // B - A per pair: rows of one scenario with equal diffs are one test
 };
 
 struct CompareResult {
   std::vector<CompareRow> rows;
-  std::vector<std::string> notes;  // unpaired runs, groups on one side only
+  std::vector<std::string> notes;  // unpaired runs, groups on one side only, too few seeds
+  int family = 0;                  // distinct gating tests Holm adjusts over
+  bool underpowered = false;       // too few seeds for any of them to reach the level
   bool any_gating_worse = false;
 };
 

@@ -82,6 +82,28 @@ TEST(AbCompare, PassVerdictByMcNemarAndHolmOverGatingFigures) {
   EXPECT_NEAR(pass.p, 2.0 / 32.0, 1e-12);  // 5 discordant pairs, all one way
   EXPECT_EQ(pass.verdict, "no significant change");  // 0.0625 is not below 0.05
   EXPECT_GE(pass.p_holm, pass.p);
+  EXPECT_EQ(r.family, 2);  // the pass verdict and the ATE check
+}
+
+TEST(AbCompare, FiguresWithTheSameDifferencesAreOneTestAndTooFewSeedsAreSaid) {
+  auto [a, b] = sides(1.3);
+  for (auto* side : {&a, &b})
+    for (auto& x : *side) {  // beats.* holds the same ATE as the accuracy check
+      auto c = x.results["checks"][0];
+      c["name"] = "beats.wheel_odometry";
+      x.results["checks"].push_back(c);
+    }
+  const CompareResult r = compareRuns(a, b, {});
+  EXPECT_EQ(r.family, 2);  // passed + one ATE test, not three tests
+  EXPECT_NEAR(row(r, "beats.wheel_odometry").p_holm, 2 * 2.0 / 1024.0, 1e-12);
+  EXPECT_FALSE(r.underpowered);
+  // Three seeds: the smallest exact p is 1/4, nothing can reach 0.05.
+  a.resize(3);
+  b.resize(3);
+  const CompareResult few = compareRuns(a, b, {});
+  EXPECT_TRUE(few.underpowered);
+  EXPECT_FALSE(few.any_gating_worse);
+  EXPECT_NE(compareMarkdown(few, {}, "a", "b").find("Not measured"), std::string::npos);
 }
 
 TEST(AbCompare, UnpairedSeedsAreNotedAndNotGatingScenariosDoNotFail) {
