@@ -47,7 +47,13 @@ std::vector<Figure> figuresOf(const nlohmann::json& r) {
     for (const auto& c : *checks) {
       const std::string better = c.value("better", "");
       checked.insert(c.value("name", ""));
-      if (!better.empty()) out.push_back({c.value("name", "?"), num(at(c, {"value"})), better, true});
+      if (better.empty()) continue;
+      double v = num(at(c, {"value"}));
+      // Measured and failed without a value (a detector that never fired has no latency): the
+      // worst value there is, so the pair ranks as the largest change rather than dropping out.
+      if (std::isnan(v) && c.value("status", "") == "failed")
+        v = better == "lower" ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+      out.push_back({c.value("name", "?"), v, better, true});
     }
   struct Extra {
     const char* name;
@@ -153,16 +159,19 @@ CompareRow numericRow(const Paired& g, const std::string& name, const std::strin
       return std::nan("");
     };
     const double x = find(ab.first), y = find(ab.second);
-    if (!std::isfinite(x) || !std::isfinite(y)) continue;
+    if (std::isnan(x) || std::isnan(y)) continue;
     va.push_back(x);
     vb.push_back(y);
-    d.push_back(y - x);
+    d.push_back(x == y ? 0.0 : y - x);  // two failures without a value are a tie, not inf - inf
+    row.a_failed += std::isinf(x);
+    row.b_failed += std::isinf(y);
   }
   row.diffs = d;
   row.pairs = static_cast<int>(d.size());
   row.a = spreadOf(va);
   row.b = spreadOf(vb);
-  row.mean_diff = row.pairs ? row.b.mean - row.a.mean : 0.0;
+  // A pair without a value on one side has no size of change: then no mean difference either.
+  row.mean_diff = row.a_failed || row.b_failed ? std::nan("") : row.pairs ? row.b.mean - row.a.mean : 0.0;
   row.p = wilcoxonSignedRankP(d);
   // Direction from the signed ranks, the statistic the test is on (not the mean, which one
   // outlying seed can flip).
@@ -276,7 +285,7 @@ CompareResult compareRuns(const std::vector<CompareRun>& a, const std::vector<Co
     r.p_holm = r.gating ? adj[member[i]] : r.p;
     if (r.verdict != "+" && r.verdict != "-") continue;
     const bool up = r.verdict == "+";
-    const bool big = std::fabs(r.mean_diff) >= o.min_effect * std::fabs(r.a.mean);
+    const bool big = std::isnan(r.mean_diff) || std::fabs(r.mean_diff) >= o.min_effect * std::fabs(r.a.mean);
     if (r.p_holm >= o.alpha || !big) {
       r.verdict = "no significant change";
       continue;
@@ -289,6 +298,9 @@ CompareResult compareRuns(const std::vector<CompareRun>& a, const std::vector<Co
 
 std::string compareMarkdown(const CompareResult& r, const CompareOptions& o, const std::string& a_dir,
                             const std::string& b_dir) {
+  const auto cell = [](const Spread& s, int failed) {
+    return failed ? fmt::format("{} ({} failed, no value)", formatSpread(s), failed) : formatSpread(s);
+  };
   int gating = 0, worse = 0, better = 0;
   for (const auto& row : r.rows) {
     gating += row.gating;
@@ -313,8 +325,9 @@ std::string compareMarkdown(const CompareResult& r, const CompareOptions& o, con
       md << "\n## " << row.label << "\n\n| figure | gating | pairs | A mean ± std | B mean ± std | B − A | p | "
          << "p (Holm) | verdict |\n|---|---|---|---|---|---|---|---|---|\n";
     }
-    md << fmt::format("| {} | {} | {} | {} | {} | {:+.4g} | {:.3g} | {} | {} |\n", row.figure,
-                      row.gating ? "yes" : "no", row.pairs, formatSpread(row.a), formatSpread(row.b), row.mean_diff,
+    md << fmt::format("| {} | {} | {} | {} | {} | {} | {:.3g} | {} | {} |\n", row.figure,
+                      row.gating ? "yes" : "no", row.pairs, cell(row.a, row.a_failed), cell(row.b, row.b_failed),
+                      std::isnan(row.mean_diff) ? std::string("—") : fmt::format("{:+.4g}", row.mean_diff),
                       row.p, row.gating ? fmt::format("{:.3g}", row.p_holm) : std::string("—"),
                       row.verdict == "worse" || row.verdict == "better" ? "**" + row.verdict + "**" : row.verdict);
   }
@@ -333,7 +346,8 @@ nlohmann::json compareJson(const CompareResult& r, const CompareOptions& o, cons
   nlohmann::json rows = nlohmann::json::array();
   for (const auto& row : r.rows)
     rows.push_back({{"scenario", row.label}, {"figure", row.figure}, {"gating", row.gating}, {"better", row.better},
-                    {"pairs", row.pairs}, {"a", spread(row.a)}, {"b", spread(row.b)}, {"mean_diff", row.mean_diff},
+                    {"pairs", row.pairs}, {"a", spread(row.a)}, {"b", spread(row.b)},
+                    {"a_failed_without_value", row.a_failed}, {"b_failed_without_value", row.b_failed}, {"mean_diff", row.mean_diff},
                     {"p", row.p}, {"p_holm", row.p_holm}, {"verdict", row.verdict}});
   return {{"a", a_dir}, {"b", b_dir}, {"alpha", o.alpha}, {"min_effect", o.min_effect},
           {"any_gating_worse", r.any_gating_worse}, {"family", r.family},

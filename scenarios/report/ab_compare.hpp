@@ -40,8 +40,9 @@ struct CompareRow {
   bool gating = false;       // a check (or the pass verdict) of a gating scenario
   std::string better;        // "lower" / "higher"
   int pairs = 0;             // seeds with the figure on both sides
-  Spread a, b;
-  double mean_diff = 0;      // mean of B - A over the pairs
+  Spread a, b;               // over the values there are
+  int a_failed = 0, b_failed = 0;  // pairs whose check failed without a value (ranked worst)
+  double mean_diff = 0;      // mean of B - A over the pairs; NaN when a pair has a failure without value
   double p = 1, p_holm = 1;  // p_holm: adjusted over the gating rows (= p for the others)
   std::string verdict;       // "better", "worse", "no significant change", "not measured"
   std::vector<double> diffs; // B - A per pair: rows of one scenario with equal diffs are one test

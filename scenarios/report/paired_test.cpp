@@ -17,7 +17,7 @@ struct Ranked {
 Ranked rank(const std::vector<double>& d) {
   std::vector<double> nz;
   for (double x : d)
-    if (std::isfinite(x) && x != 0.0) nz.push_back(x);
+    if (!std::isnan(x) && x != 0.0) nz.push_back(x);  // an infinite difference ranks highest
   std::vector<std::size_t> idx(nz.size());
   std::iota(idx.begin(), idx.end(), 0);
   std::sort(idx.begin(), idx.end(), [&](std::size_t a, std::size_t b) { return std::fabs(nz[a]) < std::fabs(nz[b]); });

@@ -7,8 +7,9 @@
 
 namespace gf {
 
-/// Two-sided exact p-value of the Wilcoxon signed-rank test on paired differences. Zero
-/// differences are dropped (Wilcoxon's convention), ties share their average rank and the null
+/// Two-sided exact p-value of the Wilcoxon signed-rank test on paired differences. Zero and NaN
+/// differences are dropped (Wilcoxon's convention), +-inf ranks above every finite one, ties
+/// share their average rank and the null
 /// distribution is enumerated exactly over those ranks. No nonzero difference: 1.
 double wilcoxonSignedRankP(const std::vector<double>& differences);
 

@@ -121,6 +121,27 @@ TEST(AbCompare, UnpairedSeedsAreNotedAndNotGatingScenariosDoNotFail) {
   EXPECT_THROW(compareRuns(a, b, {}), InputError);  // a seed twice on one side
 }
 
+TEST(AbCompare, AFailedCheckWithoutValueRanksWorst) {
+  auto [a, b] = sides(1.0);
+  for (auto* side : {&a, &b})
+    for (auto& x : *side)
+      x.results["checks"].push_back({{"name", "detect.x.latency_s"}, {"value", 0.2}, {"passed", true},
+                                     {"status", "passed"}, {"better", "lower"}});
+  for (auto& x : b) {  // B's detector never fires: no latency, and the check failed
+    x.results["checks"].back()["value"] = nullptr;
+    x.results["checks"].back()["status"] = "failed";
+  }
+  const CompareResult r = compareRuns(a, b, {});
+  const CompareRow& lat = row(r, "detect.x.latency_s");
+  EXPECT_EQ(lat.pairs, 10);
+  EXPECT_EQ(lat.b_failed, 10);
+  EXPECT_EQ(lat.verdict, "worse");
+  EXPECT_NE(compareMarkdown(r, {}, "a", "b").find("(10 failed, no value)"), std::string::npos);
+  // Not measured (no truth to grade against) stays out of the pairs.
+  for (auto& x : b) x.results["checks"].back()["status"] = "not_measured";
+  EXPECT_EQ(row(compareRuns(a, b, {}), "detect.x.latency_s").pairs, 0);
+}
+
 TEST(AbCompare, ReadsSuiteAndSweepOutputs) {
   const fs::path d = fs::temp_directory_path() / "gf_ab_compare_read";
   fs::remove_all(d);
