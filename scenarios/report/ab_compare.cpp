@@ -1,13 +1,8 @@
 #include "scenarios/report/ab_compare.hpp"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
-#include <limits>
 #include <map>
-#include <regex>
 #include <set>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -15,128 +10,7 @@
 #include "scenarios/report/paired_test.hpp"
 
 namespace gf {
-namespace fs = std::filesystem;
 namespace {
-
-constexpr int kNoSeed = std::numeric_limits<int>::min();
-
-struct Figure {
-  std::string name;
-  double value;
-  std::string better;
-  bool check;
-};
-
-const nlohmann::json* at(const nlohmann::json& j, std::initializer_list<const char*> keys) {
-  const nlohmann::json* p = &j;
-  for (const char* k : keys) {
-    if (!p->is_object() || !p->contains(k)) return nullptr;
-    p = &(*p)[k];
-  }
-  return p;
-}
-
-double num(const nlohmann::json* p) { return p && p->is_number() ? p->get<double>() : std::nan(""); }
-
-/// The checks with a number and a direction, then the accuracy figures beside them that no
-/// check of the run already holds.
-std::vector<Figure> figuresOf(const nlohmann::json& r) {
-  std::vector<Figure> out;
-  std::set<std::string> checked;
-  if (const auto* checks = at(r, {"checks"}); checks && checks->is_array())
-    for (const auto& c : *checks) {
-      const std::string better = c.value("better", "");
-      checked.insert(c.value("name", ""));
-      if (better.empty()) continue;
-      double v = num(at(c, {"value"}));
-      // Measured and failed without a value (a detector that never fired has no latency): the
-      // worst value there is, so the pair ranks as the largest change rather than dropping out.
-      if (std::isnan(v) && c.value("status", "") == "failed")
-        v = better == "lower" ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
-      out.push_back({c.value("name", "?"), v, better, true});
-    }
-  struct Extra {
-    const char* name;
-    double value;
-    const char* same_as_check;
-  };
-  const Extra extra[] = {
-      {"ATE [m]", num(at(r, {"metrics", "ate_rmse_m"})), "accuracy.ate_rmse_m"},
-      {"ATE se3 [m]", num(at(r, {"metrics", "ate_by_alignment", "se3", "ate_rmse_m"})), ""},
-      {"rotation ATE [deg]", num(at(r, {"metrics", "ate_rot_rmse_deg"})), ""},
-      {"RPE 1 s [m]", num(at(r, {"metrics", "rpe_1s_m"})), ""},
-      {"vertical drift, absolute [m]", std::fabs(num(at(r, {"metrics", "drift_z_m"}))), ""},
-      {"init time [s]", num(at(r, {"metrics", "init_time_s"})), "init.time_s"}};
-  for (const auto& e : extra)
-    if (!*e.same_as_check || !checked.count(e.same_as_check)) out.push_back({e.name, e.value, "lower", false});
-  return out;
-}
-
-nlohmann::json parseFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path + ": not valid JSON: " + e.what());
-  }
-}
-
-std::vector<CompareRun> fromSweep(const std::string& path) {
-  const nlohmann::json j = parseFile(path);
-  if (!j.is_array()) throw InputError(path + ": expected a list of runs");
-  std::string scenario = "sweep";
-  std::set<std::size_t> combos;
-  for (const auto& e : j) {
-    if (const auto* s = at(e, {"results", "scenario"}); s && s->is_string()) scenario = s->get<std::string>();
-    if (const auto* c = at(e, {"combo_index"}); c && c->is_number_unsigned()) combos.insert(c->get<std::size_t>());
-  }
-  std::vector<CompareRun> out;
-  for (std::size_t k = 0; k < j.size(); ++k) {
-    const auto& e = j[k];
-    const std::string where = path + ": run " + std::to_string(k);
-    const auto* seed = at(e, {"seed"});
-    const auto* combo = at(e, {"combo_index"});
-    if (!seed || !seed->is_number_integer() || !combo || !combo->is_number_unsigned())
-      throw InputError(where + ": expected seed and combo_index");
-    CompareRun r;
-    r.group = scenario + "#" + std::to_string(combo->get<std::size_t>());
-    r.label = combos.size() > 1 ? scenario + " " + e.value("combination", "") : scenario;
-    r.seed = seed->get<int>();
-    r.exit_code = e.value("exit_code", 0);
-    r.results = e.value("results", nlohmann::json());
-    out.push_back(r);
-  }
-  return out;
-}
-
-std::vector<CompareRun> fromSuite(const std::string& path) {
-  const nlohmann::json j = parseFile(path);
-  const auto* runs = at(j, {"runs"});
-  if (!runs || !runs->is_array()) throw InputError(path + ": expected an object with a list 'runs'");
-  std::vector<CompareRun> out;
-  for (std::size_t k = 0; k < runs->size(); ++k) {
-    const auto& e = (*runs)[k];
-    const std::string where = path + ": runs[" + std::to_string(k) + "]";
-    if (!e.is_object() || !e.contains("file") || !e["file"].is_string()) throw InputError(where + ": expected 'file'");
-    CompareRun r;
-    r.exit_code = e.value("exit_code", 0);
-    r.results = e.value("results", nlohmann::json());
-    const std::string stem = fs::path(e["file"].get<std::string>()).stem().string();
-    r.group = r.label = r.results.is_object() ? r.results.value("scenario", stem) : stem;
-    // A run without results.json: its seed from a Monte-Carlo run folder's name (".../seed<N>").
-    static const std::regex seed_dir(R"(seed(\d+)/?$)");
-    std::smatch m;
-    const std::string run_dir = e.value("run_dir", "");
-    if (const auto* s = at(r.results, {"seed"}); s && s->is_number_integer()) r.seed = s->get<int>();
-    else if (std::regex_search(run_dir, m, seed_dir)) r.seed = std::stoi(m[1].str());
-    else r.seed = kNoSeed;
-    out.push_back(r);
-  }
-  return out;
-}
-
-bool passed(const CompareRun& r) { return r.exit_code == 0 && r.results.is_object() && r.results.value("passed", false); }
 
 struct Paired {
   std::string label;
@@ -154,7 +28,7 @@ CompareRow numericRow(const Paired& g, const std::string& name, const std::strin
   for (const auto& [seed, ab] : g.by_seed) {
     if (!ab.first || !ab.second) continue;
     const auto find = [&](const CompareRun* r) {
-      for (const auto& f : figuresOf(r->results))
+      for (const auto& f : comparedFigures(r->results))
         if (f.name == name) return f.value;
       return std::nan("");
     };
@@ -190,7 +64,7 @@ CompareRow passRow(const Paired& g) {
   std::vector<double> va, vb;
   for (const auto& [seed, ab] : g.by_seed) {
     if (!ab.first || !ab.second) continue;
-    const bool pa = passed(*ab.first), pb = passed(*ab.second);
+    const bool pa = comparedRunPassed(*ab.first), pb = comparedRunPassed(*ab.second);
     only_a += pa && !pb;
     only_b += pb && !pa;
     va.push_back(pa);
@@ -207,12 +81,6 @@ CompareRow passRow(const Paired& g) {
 }
 
 }  // namespace
-
-std::vector<CompareRun> readCompareRuns(const std::string& dir) {
-  if (fs::is_regular_file(dir + "/summary.json")) return fromSuite(dir + "/summary.json");
-  if (fs::is_regular_file(dir + "/sweep.json")) return fromSweep(dir + "/sweep.json");
-  throw InputError(dir + ": neither summary.json (a suite's output) nor sweep.json (a sweep's, or `sweep merge`'s)");
-}
 
 CompareResult compareRuns(const std::vector<CompareRun>& a, const std::vector<CompareRun>& b, const CompareOptions& o) {
   CompareResult res;
@@ -248,12 +116,12 @@ CompareResult compareRuns(const std::vector<CompareRun>& a, const std::vector<Co
       res.notes.push_back(fmt::format("{}: seeds [{}] only in A, [{}] only in B (not paired)", g.label,
                                       fmt::join(only_a, ", "), fmt::join(only_b, ", ")));
     res.rows.push_back(passRow(g));
-    std::vector<std::pair<std::string, Figure>> figs;  // name -> first seen, A's order first
+    std::vector<std::pair<std::string, ComparedFigure>> figs;  // name -> first seen, A's order first
     std::set<std::string> seen;
     for (const auto& [seed, ab] : g.by_seed)
       for (const CompareRun* r : {ab.first, ab.second})
         if (r)
-          for (const auto& f : figuresOf(r->results))
+          for (const auto& f : comparedFigures(r->results))
             if (seen.insert(f.name).second) figs.emplace_back(f.name, f);
     for (const auto& [name, f] : figs) res.rows.push_back(numericRow(g, name, f.better, f.check));
   }
@@ -294,64 +162,6 @@ CompareResult compareRuns(const std::vector<CompareRun>& a, const std::vector<Co
     if (r.gating && r.verdict == "worse") res.any_gating_worse = true;
   }
   return res;
-}
-
-std::string compareMarkdown(const CompareResult& r, const CompareOptions& o, const std::string& a_dir,
-                            const std::string& b_dir) {
-  const auto cell = [](const Spread& s, int failed) {
-    return failed ? fmt::format("{} ({} failed, no value)", formatSpread(s), failed) : formatSpread(s);
-  };
-  int gating = 0, worse = 0, better = 0;
-  for (const auto& row : r.rows) {
-    gating += row.gating;
-    worse += row.gating && row.verdict == "worse";
-    better += row.gating && row.verdict == "better";
-  }
-  std::ostringstream md;
-  md << "# A/B comparison\n\nA: `" << a_dir << "`; B: `" << b_dir << "`. Runs pair up by seed (same seed, same "
-     << "sensor data). Each figure: the two-sided exact Wilcoxon signed-rank test on B − A over the pairs; the "
-     << "pass verdict: the exact McNemar test. Level " << o.alpha << ", family-wise by Holm's method over the "
-     << r.family << " distinct tests among the " << gating << " gating figures (the checks and pass verdicts of "
-     << "gating scenarios; figures of a scenario with the same paired differences are one test); other figures "
-     << "are judged on their own p."
-     << (o.min_effect > 0 ? fmt::format(" A change below {:g} % of |mean A| is no change.", 100 * o.min_effect) : "")
-     << "\n\n**" << (r.any_gating_worse ? "Worse" : r.underpowered ? "Not measured (too few seeds, see the notes)" : "Not worse")
-     << "**: " << worse << " gating figures significantly "
-     << "worse, " << better << " better.\n";
-  std::string group;
-  for (const auto& row : r.rows) {
-    if (row.group != group) {
-      group = row.group;
-      md << "\n## " << row.label << "\n\n| figure | gating | pairs | A mean ± std | B mean ± std | B − A | p | "
-         << "p (Holm) | verdict |\n|---|---|---|---|---|---|---|---|---|\n";
-    }
-    md << fmt::format("| {} | {} | {} | {} | {} | {} | {:.3g} | {} | {} |\n", row.figure,
-                      row.gating ? "yes" : "no", row.pairs, cell(row.a, row.a_failed), cell(row.b, row.b_failed),
-                      std::isnan(row.mean_diff) ? std::string("—") : fmt::format("{:+.4g}", row.mean_diff),
-                      row.p, row.gating ? fmt::format("{:.3g}", row.p_holm) : std::string("—"),
-                      row.verdict == "worse" || row.verdict == "better" ? "**" + row.verdict + "**" : row.verdict);
-  }
-  if (!r.notes.empty()) {
-    md << "\n## Notes\n\n";
-    for (const auto& n : r.notes) md << "- " << n << "\n";
-  }
-  return md.str();
-}
-
-nlohmann::json compareJson(const CompareResult& r, const CompareOptions& o, const std::string& a_dir,
-                           const std::string& b_dir) {
-  const auto spread = [](const Spread& s) {
-    return nlohmann::json{{"mean", s.mean}, {"std", s.std}, {"count", s.count}};
-  };
-  nlohmann::json rows = nlohmann::json::array();
-  for (const auto& row : r.rows)
-    rows.push_back({{"scenario", row.label}, {"figure", row.figure}, {"gating", row.gating}, {"better", row.better},
-                    {"pairs", row.pairs}, {"a", spread(row.a)}, {"b", spread(row.b)},
-                    {"a_failed_without_value", row.a_failed}, {"b_failed_without_value", row.b_failed}, {"mean_diff", row.mean_diff},
-                    {"p", row.p}, {"p_holm", row.p_holm}, {"verdict", row.verdict}});
-  return {{"a", a_dir}, {"b", b_dir}, {"alpha", o.alpha}, {"min_effect", o.min_effect},
-          {"any_gating_worse", r.any_gating_worse}, {"family", r.family},
-          {"underpowered", r.underpowered}, {"rows", rows}, {"notes", r.notes}};
 }
 
 }  // namespace gf

@@ -10,22 +10,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scenarios/report/compare_inputs.hpp"
 #include "scenarios/report/montecarlo_summary.hpp"
 
 namespace gf {
-
-/// One run of either side, from a suite's summary.json or a sweep's sweep.json.
-struct CompareRun {
-  std::string group;  // what pairs across A and B: the scenario (and sweep combination index)
-  std::string label;  // shown: the scenario and, for a sweep, its combination
-  int seed = 0;
-  int exit_code = 0;
-  nlohmann::json results;  // results.json, null when the run gave none
-};
-
-/// Reads DIR/summary.json (`suite`, also `--seeds N`) or DIR/sweep.json (`sweep`, also after
-/// `sweep merge`); throws InputError naming the file and entry otherwise.
-std::vector<CompareRun> readCompareRuns(const std::string& dir);
 
 struct CompareOptions {
   // Significance level, family-wise (Holm) over the distinct gating figures: figures of one

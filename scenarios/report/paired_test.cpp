@@ -57,12 +57,12 @@ double wilcoxonSignedRankP(const std::vector<double>& differences) {
   // ranks) by dynamic programming over the ranks, as probabilities to stay finite for any n.
   std::vector<double> dist(static_cast<std::size_t>(total) + 1, 0.0);
   dist[0] = 1.0;
-  int reach = 0;
+  std::size_t reach = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const int w = r.twice_rank[i];
-    for (int s = reach; s >= 0; --s) {
-      dist[static_cast<std::size_t>(s + w)] += dist[static_cast<std::size_t>(s)] * 0.5;
-      dist[static_cast<std::size_t>(s)] *= 0.5;
+    const auto w = static_cast<std::size_t>(r.twice_rank[i]);
+    for (std::size_t s = reach + 1; s-- > 0;) {
+      dist[s + w] += dist[s] * 0.5;
+      dist[s] *= 0.5;
     }
     reach += w;
   }

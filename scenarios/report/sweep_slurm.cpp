@@ -93,7 +93,7 @@ std::string submitSbatch(const std::string& script, const std::vector<std::strin
   while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
   if (status != 0) throw InputError("sweep --submit: `" + cmd.substr(0, cmd.size() - 5) + "` failed: " + out);
   // --parsable prints "<job id>[;<cluster>]".
-  const std::string id = out.substr(0, out.find(';'));
+  std::string id = out.substr(0, out.find(';'));
   if (id.empty() || id.find_first_not_of("0123456789") != std::string::npos)
     throw InputError("sweep --submit: sbatch printed '" + out + "', not a job id");
   return id;

@@ -51,6 +51,7 @@ SweepPlan validatedPlan(const SweepArgs& a, int shard, int shards) {
   const Scenario base = loadScenario(a.scenario, a.quick);
   for (const auto& combo : expandGrid(a.params)) {
     std::vector<std::string> sets;
+    sets.reserve(combo.size());
     for (const auto& [k, v] : combo) sets.push_back(k + "=" + v);
     loadScenario(a.scenario, a.quick, sets);
   }

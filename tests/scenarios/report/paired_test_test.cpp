@@ -11,6 +11,7 @@ TEST(PairedTest, WilcoxonMatchesThePublishedExample) {
   const double x[] = {1.83, 0.50, 1.62, 2.48, 1.68, 1.88, 1.55, 3.06, 1.30};
   const double y[] = {0.878, 0.647, 0.598, 2.05, 1.06, 1.29, 1.06, 3.14, 1.29};
   std::vector<double> d;
+  d.reserve(9);
   for (int i = 0; i < 9; ++i) d.push_back(x[i] - y[i]);
   EXPECT_NEAR(wilcoxonSignedRankP(d), 0.0390625, 1e-9);
   EXPECT_DOUBLE_EQ(signedRankBalance(d), 40.0 - 5.0);
@@ -18,6 +19,7 @@ TEST(PairedTest, WilcoxonMatchesThePublishedExample) {
 
 TEST(PairedTest, WilcoxonExtremesZerosAndTies) {
   std::vector<double> up;
+  up.reserve(10);
   for (int i = 1; i <= 10; ++i) up.push_back(0.1 * i);
   EXPECT_NEAR(wilcoxonSignedRankP(up), 2.0 / 1024.0, 1e-12);  // every pair moved the same way
   std::vector<double> down = up;
@@ -32,6 +34,7 @@ TEST(PairedTest, WilcoxonExtremesZerosAndTies) {
   EXPECT_DOUBLE_EQ(wilcoxonSignedRankP({1, -1, 2, -2}), 1.0);
   // Large n stays finite (probabilities, not counts).
   std::vector<double> many;
+  many.reserve(200);
   for (int i = 0; i < 200; ++i) many.push_back((i % 3 == 0 ? -1 : 1) * (i + 1.0));
   const double p = wilcoxonSignedRankP(many);
   EXPECT_GT(p, 0.0);

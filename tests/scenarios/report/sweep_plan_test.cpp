@@ -12,7 +12,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path freshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("gf_sweep_plan_" + name);
+  fs::path d = fs::temp_directory_path() / ("gf_sweep_plan_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
