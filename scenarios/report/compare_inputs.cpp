@@ -7,21 +7,11 @@
 #include <set>
 
 #include "estimator/io/strict_yaml.hpp"
+#include "scenarios/report/json_path.hpp"
 
 namespace gf {
 namespace fs = std::filesystem;
 namespace {
-
-const nlohmann::json* at(const nlohmann::json& j, std::initializer_list<const char*> keys) {
-  const nlohmann::json* p = &j;
-  for (const char* k : keys) {
-    if (!p->is_object() || !p->contains(k)) return nullptr;
-    p = &(*p)[k];
-  }
-  return p;
-}
-
-double num(const nlohmann::json* p) { return p && p->is_number() ? p->get<double>() : std::nan(""); }
 
 nlohmann::json parseFile(const std::string& path) {
   std::ifstream in(path);
@@ -39,15 +29,15 @@ std::vector<CompareRun> fromSweep(const std::string& path) {
   std::string scenario = "sweep";
   std::set<std::size_t> combos;
   for (const auto& e : j) {
-    if (const auto* s = at(e, {"results", "scenario"}); s && s->is_string()) scenario = s->get<std::string>();
-    if (const auto* c = at(e, {"combo_index"}); c && c->is_number_unsigned()) combos.insert(c->get<std::size_t>());
+    if (const auto* s = jsonAt(e, {"results", "scenario"}); s && s->is_string()) scenario = s->get<std::string>();
+    if (const auto* c = jsonAt(e, {"combo_index"}); c && c->is_number_unsigned()) combos.insert(c->get<std::size_t>());
   }
   std::vector<CompareRun> out;
   for (std::size_t k = 0; k < j.size(); ++k) {
     const auto& e = j[k];
     const std::string where = path + ": run " + std::to_string(k);
-    const auto* seed = at(e, {"seed"});
-    const auto* combo = at(e, {"combo_index"});
+    const auto* seed = jsonAt(e, {"seed"});
+    const auto* combo = jsonAt(e, {"combo_index"});
     if (!seed || !seed->is_number_integer() || !combo || !combo->is_number_unsigned())
       throw InputError(where + ": expected seed and combo_index");
     CompareRun r;
@@ -63,7 +53,7 @@ std::vector<CompareRun> fromSweep(const std::string& path) {
 
 std::vector<CompareRun> fromSuite(const std::string& path) {
   const nlohmann::json j = parseFile(path);
-  const auto* runs = at(j, {"runs"});
+  const auto* runs = jsonAt(j, {"runs"});
   if (!runs || !runs->is_array()) throw InputError(path + ": expected an object with a list 'runs'");
   std::vector<CompareRun> out;
   for (std::size_t k = 0; k < runs->size(); ++k) {
@@ -79,7 +69,7 @@ std::vector<CompareRun> fromSuite(const std::string& path) {
     static const std::regex seed_dir(R"(seed(\d+)/?$)");
     std::smatch m;
     const std::string run_dir = e.value("run_dir", "");
-    if (const auto* s = at(r.results, {"seed"}); s && s->is_number_integer()) r.seed = s->get<int>();
+    if (const auto* s = jsonAt(r.results, {"seed"}); s && s->is_number_integer()) r.seed = s->get<int>();
     else if (std::regex_search(run_dir, m, seed_dir)) r.seed = std::stoi(m[1].str());
     else r.seed = kNoSeed;
     out.push_back(r);
@@ -98,12 +88,12 @@ std::vector<CompareRun> readCompareRuns(const std::string& dir) {
 std::vector<ComparedFigure> comparedFigures(const nlohmann::json& r) {
   std::vector<ComparedFigure> out;
   std::set<std::string> checked;
-  if (const auto* checks = at(r, {"checks"}); checks && checks->is_array())
+  if (const auto* checks = jsonAt(r, {"checks"}); checks && checks->is_array())
     for (const auto& c : *checks) {
       const std::string better = c.value("better", "");
       checked.insert(c.value("name", ""));
       if (better.empty()) continue;
-      double v = num(at(c, {"value"}));
+      double v = jsonNumber(jsonAt(c, {"value"}));
       // Measured and failed without a value (a detector that never fired has no latency): the
       // worst value there is, so the pair ranks as the largest change rather than dropping out.
       if (std::isnan(v) && c.value("status", "") == "failed")
@@ -116,12 +106,12 @@ std::vector<ComparedFigure> comparedFigures(const nlohmann::json& r) {
     const char* same_as_check;
   };
   const Extra extra[] = {
-      {"ATE [m]", num(at(r, {"metrics", "ate_rmse_m"})), "accuracy.ate_rmse_m"},
-      {"ATE se3 [m]", num(at(r, {"metrics", "ate_by_alignment", "se3", "ate_rmse_m"})), ""},
-      {"rotation ATE [deg]", num(at(r, {"metrics", "ate_rot_rmse_deg"})), ""},
-      {"RPE 1 s [m]", num(at(r, {"metrics", "rpe_1s_m"})), ""},
-      {"vertical drift, absolute [m]", std::fabs(num(at(r, {"metrics", "drift_z_m"}))), ""},
-      {"init time [s]", num(at(r, {"metrics", "init_time_s"})), "init.time_s"}};
+      {"ATE [m]", jsonNumber(jsonAt(r, {"metrics", "ate_rmse_m"})), "accuracy.ate_rmse_m"},
+      {"ATE se3 [m]", jsonNumber(jsonAt(r, {"metrics", "ate_by_alignment", "se3", "ate_rmse_m"})), ""},
+      {"rotation ATE [deg]", jsonNumber(jsonAt(r, {"metrics", "ate_rot_rmse_deg"})), ""},
+      {"RPE 1 s [m]", jsonNumber(jsonAt(r, {"metrics", "rpe_1s_m"})), ""},
+      {"vertical drift, absolute [m]", std::fabs(jsonNumber(jsonAt(r, {"metrics", "drift_z_m"}))), ""},
+      {"init time [s]", jsonNumber(jsonAt(r, {"metrics", "init_time_s"})), "init.time_s"}};
   for (const auto& e : extra)
     if (!*e.same_as_check || !checked.count(e.same_as_check)) out.push_back({e.name, e.value, "lower", false});
   return out;

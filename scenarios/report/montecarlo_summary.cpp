@@ -7,37 +7,27 @@
 #include <fmt/format.h>
 
 #include "estimator/io/atomic_file.hpp"
+#include "scenarios/report/json_path.hpp"
 
 namespace gf {
 namespace {
 
-const nlohmann::json* path(const nlohmann::json& j, std::initializer_list<const char*> keys) {
-  const nlohmann::json* p = &j;
-  for (const char* k : keys) {
-    if (!p->is_object() || !p->contains(k)) return nullptr;
-    p = &(*p)[k];
-  }
-  return p;
-}
-
-double number(const nlohmann::json* p) { return p && p->is_number() ? p->get<double>() : std::nan(""); }
-
 bool invalidRun(const SuiteEntry& e) {
-  const nlohmann::json* v = path(e.results, {"validity", "valid"});
+  const nlohmann::json* v = jsonAt(e.results, {"validity", "valid"});
   return v && v->is_boolean() && !v->get<bool>();
 }
 
 /// The figures beside the checks: name -> value of one run.
 std::vector<std::pair<std::string, double>> figures(const nlohmann::json& r) {
   std::vector<std::pair<std::string, double>> out = {
-      {"ATE posyaw [m]", number(path(r, {"metrics", "ate_by_alignment", "posyaw", "ate_rmse_m"}))},
-      {"ATE se3 [m]", number(path(r, {"metrics", "ate_by_alignment", "se3", "ate_rmse_m"}))},
-      {"coverage", number(path(r, {"metrics", "coverage", "share"}))}};
-  if (const nlohmann::json* d = path(r, {"metrics", "detections"}); d && d->is_object())
+      {"ATE posyaw [m]", jsonNumber(jsonAt(r, {"metrics", "ate_by_alignment", "posyaw", "ate_rmse_m"}))},
+      {"ATE se3 [m]", jsonNumber(jsonAt(r, {"metrics", "ate_by_alignment", "se3", "ate_rmse_m"}))},
+      {"coverage", jsonNumber(jsonAt(r, {"metrics", "coverage", "share"}))}};
+  if (const nlohmann::json* d = jsonAt(r, {"metrics", "detections"}); d && d->is_object())
     for (const auto& [key, det] : d->items()) {
-      out.emplace_back(key + " recall (frames)", number(path(det, {"recall"})));
-      out.emplace_back(key + " recall (events)", number(path(det, {"event_recall"})));
-      out.emplace_back(key + " false events/min", number(path(det, {"false_events_per_min"})));
+      out.emplace_back(key + " recall (frames)", jsonNumber(jsonAt(det, {"recall"})));
+      out.emplace_back(key + " recall (events)", jsonNumber(jsonAt(det, {"event_recall"})));
+      out.emplace_back(key + " false events/min", jsonNumber(jsonAt(det, {"false_events_per_min"})));
     }
   return out;
 }
