@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "estimator/mapping/dense_map.hpp"
+#include "bench/office3_route.hpp"
 #include "sim/simulator.hpp"
 
 namespace {
@@ -22,21 +23,6 @@ struct Keyframe {
   gf::Pose T_w_c;
 };
 
-gf::sim::SimConfig office3(double duration_s) {
-  gf::sim::SimConfig c;
-  c.world_path = std::string(GF_SOURCE_DATA_DIR) + "/assets/worlds/office.xml";
-  c.robot_path = std::string(GF_SOURCE_DATA_DIR) + "/assets/robot/robot.xml";
-  c.duration_s = duration_s;
-  c.seed = 3;
-  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{3, 0}, {3, 2}, {-3, 2}, {-3, -2}, {3, -2}}) {
-    gf::sim::Waypoint w;
-    w.x = x;
-    w.y = y;
-    c.route.waypoints.push_back(w);
-  }
-  return c;
-}
-
 struct Data {
   std::vector<Keyframe> kfs;
   gf::CameraIntrinsics cam;
@@ -45,7 +31,7 @@ struct Data {
 /// Every 4th camera frame of 20 s of office3 (~4 keyframes/s, as the estimator picks them).
 const Data& data() {
   static const Data d = [] {
-    gf::sim::Simulator sim(office3(20.0));
+    gf::sim::Simulator sim(gf::bench::office3(20.0));
     const gf::Calibration calib = sim.calibration();
     Data out;
     out.cam = calib.cam;

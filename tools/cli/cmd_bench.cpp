@@ -1,5 +1,6 @@
 // groundfusion bench: per-frame estimator latency (front-end, solve, total: p50/p90/p99/max)
-// and the real-time factor on a recorded dataset. Images are decoded before timing starts.
+// and the real-time factor on a recorded dataset. The dataset is streamed (memory stays flat
+// for any length); only the estimator's time counts, not the reading and PNG decoding.
 #include <chrono>
 #include <iostream>
 
@@ -30,15 +31,20 @@ nlohmann::json stats(const std::vector<double>& v) {
 
 int runBench(const BenchArgs& a) {
   DatasetReader reader(a.dataset);
-  std::vector<Measurement> all;  // decoded up front: the benchmark times the estimator only
-  for (Measurement m; reader.next(m);) all.push_back(std::move(m));
-  if (all.empty()) throw InputError(a.dataset + ": dataset holds no measurements");
   const auto opts = loadEstimatorOptions(a.config.empty() ? assetPath("config/estimator.yaml") : a.config, a.sets);
   Estimator est(opts, reader.calibration());
-  const auto t0 = std::chrono::steady_clock::now();
-  for (const auto& m : all) est.feed(m);
-  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double span_s = toSec(timeOf(all.back()) - timeOf(all.front()));
+  double wall_s = 0;
+  TimeNs first = 0, last = 0;
+  std::size_t count = 0;
+  for (Measurement m; reader.next(m); ++count) {
+    const auto t0 = std::chrono::steady_clock::now();
+    est.feed(m);
+    wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    last = timeOf(m);
+    if (count == 0) first = last;
+  }
+  if (count == 0) throw InputError(a.dataset + ": dataset holds no measurements");
+  const double span_s = toSec(last - first);
   std::vector<double> fe, so, tot;
   for (const auto& t : est.timings()) { fe.push_back(t.frontend_ms); so.push_back(t.solve_ms); tot.push_back(t.total_ms); }
   nlohmann::json j = {{"frames", tot.size()}, {"data_s", span_s}, {"wall_s", wall_s},

@@ -5,9 +5,12 @@
 #include <CLI/CLI.hpp>
 
 #include "estimator/io/strict_yaml.hpp"
+#include "estimator/runtime/memory_policy.hpp"
 #include "tools/cli/commands.hpp"
 
 int main(int argc, char** argv) {
+  // Per-frame image buffers stay in the heap instead of being faulted in afresh (memory_policy.hpp).
+  gf::keepFreedMemoryInProcess();
   CLI::App app{"groundfusion: simulation-in-the-loop testbed for the Ground-Fusion estimator"};
   app.require_subcommand(1);
   int rc = 0;
