@@ -2,18 +2,21 @@
 # Install every Debian bookworm package the build, tests and reports need, then configure
 # and build in build/. Idempotent: re-running only installs what is missing and rebuilds.
 # Usage: tools/setup.sh [--no-build] [--build-type Release|Debug|RelWithDebInfo] [--sanitize]
+#                       [--target NAME]...   (build only these targets, e.g. groundfusion)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_type=Release
 do_build=1
 sanitize=OFF
 build_dir="$here/build"
+targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --no-build) do_build=0 ;;
     --build-type) build_type="$2"; shift ;;
     --sanitize) sanitize=ON; build_dir="$here/build-asan" ;;
-    -h|--help) sed -n '2,5p' "$0"; exit 0 ;;
+    --target) targets+=(--target "$2"); shift ;;
+    -h|--help) sed -n '2,6p' "$0"; exit 0 ;;
     *) echo "setup.sh: unknown option '$1'" >&2; exit 2 ;;
   esac
   shift
@@ -54,5 +57,5 @@ if [ "$do_build" = 1 ]; then
   [ "$sanitize" = ON ] && extra=(-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DGF_BUILD_BENCH=OFF -DGF_BUILD_ROS=OFF)
   cmake -S "$here" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="$build_type" \
         -DGF_WERROR=ON -DGF_SANITIZE="$sanitize" "${extra[@]}"
-  cmake --build "$build_dir" -j "$jobs"
+  cmake --build "$build_dir" -j "$jobs" "${targets[@]}"
 fi
