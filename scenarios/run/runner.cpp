@@ -256,11 +256,13 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
 }
 
 void recordDataset(const Scenario& scenario, MeasurementSource& source, const std::string& dir,
-                   bool progress, bool segment) {
+                   bool progress, bool segment, int png_compression) {
   sim::Simulator* sim = source.simulator();
   if (segment && !sim) throw InputError("record --segment: segmentation needs the live simulator");
   if (segment) sim->enableSegmentation(true);
-  sim::DatasetWriter writer(dir, source.calibration());
+  sim::DatasetWriterOptions wo;
+  wo.png_compression = png_compression;
+  sim::DatasetWriter writer(dir, source.calibration(), wo);
   sim::LabelTimes times;
   cv::Mat mask;
   drive(source, [&](const Measurement& m) {

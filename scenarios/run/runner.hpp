@@ -35,7 +35,8 @@ RunOutput runScenario(const Scenario& scenario, MeasurementSource& source, const
 /// Only drives the source into a dataset folder (no estimator). A live simulator also writes
 /// groundtruth_cam/imu.tum, wheel_truth.csv, labels.csv and faults.jsonl with params and truth;
 /// segment: the moving-object masks too (segment/<t_ns>.png; throws InputError without a sim).
+/// png_compression: zlib level of the images (sim::DatasetWriterOptions).
 void recordDataset(const Scenario& scenario, MeasurementSource& source, const std::string& dir,
-                   bool progress, bool segment = false);
+                   bool progress, bool segment = false, int png_compression = 0);
 
 }  // namespace gf

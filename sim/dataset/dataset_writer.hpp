@@ -23,7 +23,11 @@
 namespace gf::sim {
 
 struct DatasetWriterOptions {
-  int png_compression = 1;  // PNG zlib level 0 (fastest) .. 9 (smallest); lossless at any level
+  // PNG zlib level 0 (fastest, stored) .. 9 (smallest); lossless at any level. 0 by default:
+  // measured on office3 640x480 frames (docs/performance.md), level 1 took 19.8 + 9.5 ms to encode
+  // (RGB + depth) and 7.8 + 2.8 ms to decode per frame, level 0 10.1 + 5.3 and 3.7 + 1.0 ms, for
+  // 1.5 MB per frame instead of 0.8 MB (a raw ROS bag's size).
+  int png_compression = 0;
 };
 
 class DatasetWriter {

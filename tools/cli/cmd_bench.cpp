@@ -45,23 +45,43 @@ int runBench(const BenchArgs& a) {
   }
   if (count == 0) throw InputError(a.dataset + ": dataset holds no measurements");
   const double span_s = toSec(last - first);
-  std::vector<double> fe, so, tot;
-  for (const auto& t : est.timings()) { fe.push_back(t.frontend_ms); so.push_back(t.solve_ms); tot.push_back(t.total_ms); }
+  std::vector<double> fe, build, so, marg, rest, tot;
+  for (const auto& t : est.timings()) {
+    fe.push_back(t.frontend_ms);
+    build.push_back(t.build_ms);
+    so.push_back(t.solve_ms);
+    marg.push_back(t.marginalize_ms);
+    // Monitors, outlier removal, initialization, depth triangulation, events and outputs.
+    rest.push_back(t.total_ms - t.frontend_ms - t.build_ms - t.solve_ms - t.marginalize_ms);
+    tot.push_back(t.total_ms);
+  }
+  const double frames = static_cast<double>(std::max<std::size_t>(tot.size(), 1));
+  double frames_ms = 0;
+  for (double t : tot) frames_ms += t;
+  // Outside the camera frames: IMU and wheel preintegration and the sample buffers (a frame is
+  // processed inside the feed of the IMU sample that completes its interval).
+  const double between_ms = (1e3 * wall_s - frames_ms) / frames;
   nlohmann::json j = {{"frames", tot.size()}, {"data_s", span_s}, {"wall_s", wall_s},
                       {"realtime_factor", wall_s > 0 ? span_s / wall_s : 0.0},
                       {"frame_ms_p50", percentile(tot, 50)}, {"frame_ms_p90", percentile(tot, 90)},
                       {"frame_ms_p99", percentile(tot, 99)}, {"frame_ms_max", percentile(tot, 100)},
-                      {"frontend_ms", stats(fe)}, {"solve_ms", stats(so)}, {"total_ms", stats(tot)}};
+                      {"frontend_ms", stats(fe)}, {"build_ms", stats(build)}, {"solve_ms", stats(so)},
+                      {"marginalize_ms", stats(marg)}, {"rest_ms", stats(rest)}, {"total_ms", stats(tot)},
+                      {"between_frames_ms_per_frame", between_ms},
+                      {"estimator_ms_per_frame", 1e3 * wall_s / frames}};
   if (a.json) {
     std::cout << j.dump(2) << "\n";
     return 0;
   }
   std::cout << fmt::format("{} frames, {:.1f} s of data in {:.2f} s: real-time factor {:.2f}\n",
                            tot.size(), span_s, wall_s, j["realtime_factor"].get<double>());
-  std::cout << fmt::format("{:<10} {:>8} {:>8} {:>8} {:>8}\n", "ms/frame", "p50", "p90", "p99", "max");
-  for (const char* k : {"frontend_ms", "solve_ms", "total_ms"})
-    std::cout << fmt::format("{:<10} {:>8.2f} {:>8.2f} {:>8.2f} {:>8.2f}\n", k, j[k]["p50"].get<double>(),
+  std::cout << fmt::format("{:<14} {:>8} {:>8} {:>8} {:>8}\n", "ms/frame", "p50", "p90", "p99", "max");
+  for (const char* k : {"frontend_ms", "build_ms", "solve_ms", "marginalize_ms", "rest_ms", "total_ms"})
+    std::cout << fmt::format("{:<14} {:>8.2f} {:>8.2f} {:>8.2f} {:>8.2f}\n", k, j[k]["p50"].get<double>(),
                              j[k]["p90"].get<double>(), j[k]["p99"].get<double>(), j[k]["max"].get<double>());
+  std::cout << fmt::format("between frames (IMU/wheel preintegration, buffers): {:.2f} ms per camera frame; "
+                           "estimator in all: {:.2f} ms per camera frame\n",
+                           between_ms, j["estimator_ms_per_frame"].get<double>());
   return 0;
 }
 

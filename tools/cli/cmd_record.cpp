@@ -20,14 +20,19 @@ void setupRecord(CLI::App& app, int& rc) {
   cmd->add_flag("--quiet", args->quiet, "No progress bar");
   auto segment = std::make_shared<bool>(false);
   cmd->add_flag("--segment", *segment, "Also write moving-object masks (segment/<t_ns>.png)");
+  auto png = std::make_shared<int>(0);
+  cmd->add_option("--png-compression", *png,
+                  "PNG zlib level of the images, 0 (fastest to write and read, ~1.5 MB a 640x480 frame) .. 9 "
+                  "(smallest); lossless at any level")
+      ->check(CLI::Range(0, 9));
   auto map = std::make_shared<bool>(false);
   cmd->add_flag("--map", *map,
                 "Also fuse the dataset's RGB-D at ground-truth poses: map_gt_poses.ply, occupancy.pgm, "
                 "map.json (accuracy vs the true geometry)");
-  cmd->callback([args, segment, map, &rc] {
+  cmd->callback([args, segment, png, map, &rc] {
     const Scenario s = loadFromArgs(*args);
     auto source = makeSimSource(s.sim);
-    recordDataset(s, *source, args->out, !args->quiet, *segment);
+    recordDataset(s, *source, args->out, !args->quiet, *segment, *png);
     std::cout << "dataset written to " << args->out << "\n";
     if (*map) {
       const auto j = buildDatasetMap(s, args->out);
