@@ -4,7 +4,9 @@
 //   BM_GrayAndPyramid  BGR -> gray and the KLT pyramid (3 levels, 21x21 window)
 //   BM_KltStep         forward KLT of 150 corners from the previous pyramid
 //   BM_DetectCorners   Shi-Tomasi corners on the whole image, 150 wanted, spacing mask
-// Run: taskset -c 0 ./build/bin/frontend_bench   (needs EGL; renders the frames first).
+// Run: taskset -c 0 ./build/bin/frontend_bench   (needs EGL; renders the frames first), or
+// GF_BENCH_DATASET=DIR for the first 150 frames of a recorded dataset. Under the CLI's memory
+// policy (estimator/runtime/memory_policy.hpp).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -16,6 +18,7 @@
 #include "bench/office3_route.hpp"
 #include "estimator/frontend/feature_tracker.hpp"
 #include "estimator/io/dataset_reader.hpp"
+#include "estimator/runtime/memory_policy.hpp"
 
 namespace {
 
@@ -133,4 +136,11 @@ BENCHMARK(BM_DetectCorners)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  gf::keepFreedMemoryInProcess();  // as the groundfusion CLI runs the estimator
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
