@@ -116,7 +116,7 @@ CompareResult compareRuns(const std::vector<CompareRun>& a, const std::vector<Co
       res.notes.push_back(fmt::format("{}: seeds [{}] only in A, [{}] only in B (not paired)", g.label,
                                       fmt::join(only_a, ", "), fmt::join(only_b, ", ")));
     res.rows.push_back(passRow(g));
-    std::vector<std::pair<std::string, ComparedFigure>> figs;  // name -> first seen, A's order first
+    std::vector<std::pair<std::string, ComparedFigure>> figs;  // in the order first seen (by seed, A before B)
     std::set<std::string> seen;
     for (const auto& [seed, ab] : g.by_seed)
       for (const CompareRun* r : {ab.first, ab.second})
