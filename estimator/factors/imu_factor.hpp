@@ -1,7 +1,9 @@
 // IMU preintegration factor (autodiff) over (pose_i 7, speedbias_i 9, pose_j 7, speedbias_j 9).
 // Residual 15 = sqrt_information * ImuPreintegration::residualT (order [dp, dtheta, dv, dba,
-// dbg]); sqrt_information is recomputed from the preintegration's current covariance at every
-// evaluation, so a repropagate() on the shared preintegration is picked up automatically.
+// dbg]). sqrt_information (two 15x15 Cholesky factorizations) is taken from the preintegration's
+// covariance once, when the factor is made, not at every evaluation: the estimator builds its
+// problems after any repropagate(), so a factor must not outlive the next repropagate() of its
+// preintegration.
 #pragma once
 
 #include <memory>
@@ -15,7 +17,7 @@ namespace gf {
 
 struct ImuFactor {
   ImuFactor(std::shared_ptr<const ImuPreintegration> pre, const Eigen::Vector3d& g_w)
-      : pre_(std::move(pre)), g_w_(g_w) {}
+      : pre_(std::move(pre)), sqrt_info_(pre_->sqrtInformation()), g_w_(g_w) {}
 
   template <typename T>
   bool operator()(const T* pose_i, const T* sb_i, const T* pose_j, const T* sb_j, T* residual) const {
@@ -27,7 +29,7 @@ struct ImuFactor {
     const Eigen::Matrix<T, 15, 1> r =
         pre_->residualT<T>(V3(Ti.p), Qi, Vi, Bai, Bgi, V3(Tj.p), Qj, Vj, Baj, Bgj, g_w_);
     Eigen::Map<Eigen::Matrix<T, 15, 1>> out(residual);
-    out = pre_->sqrtInformation().cast<T>() * r;
+    out = sqrt_info_.cast<T>() * r;
     return true;
   }
 
@@ -38,6 +40,7 @@ struct ImuFactor {
 
  private:
   std::shared_ptr<const ImuPreintegration> pre_;
+  ImuPreintegration::Mat15 sqrt_info_;
   Eigen::Vector3d g_w_;  // gravity acceleration in world, m/s^2, e.g. (0, 0, -9.81)
 };
 
