@@ -10,6 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
+#include <stdexcept>
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
@@ -56,12 +57,17 @@ const Frames& frames() {
 }
 
 cv::Mat gray(std::size_t i) {
+  if (frames().rgbd.empty()) throw std::runtime_error("frontend_bench: no camera frames to run on");
   cv::Mat g;
   cv::cvtColor(frames().rgbd[i % frames().rgbd.size()].rgb, g, cv::COLOR_BGR2GRAY);
   return g;
 }
 
 void BM_TrackerTrack(benchmark::State& state) {
+  if (frames().rgbd.empty()) {
+    state.SkipWithError("no camera frames");
+    return;
+  }
   const gf::TrackerOptions o;
   gf::FeatureTracker tracker(o, gf::CameraModel(frames().cam));
   std::size_t i = 0, features = 0;
@@ -94,6 +100,10 @@ void BM_GrayAndPyramid(benchmark::State& state) {
 
 void BM_KltStep(benchmark::State& state) {
   const std::size_t n = frames().rgbd.size();
+  if (n < 2) {
+    state.SkipWithError("needs two camera frames");
+    return;
+  }
   std::vector<std::vector<cv::Mat>> pyr(n);
   std::vector<std::vector<cv::Point2f>> corners(n);
   for (std::size_t i = 0; i < n; ++i) {
