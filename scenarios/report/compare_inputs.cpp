@@ -3,7 +3,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <set>
 
 #include "estimator/io/strict_yaml.hpp"
@@ -12,6 +11,16 @@
 namespace gf {
 namespace fs = std::filesystem;
 namespace {
+
+/// N of a folder named "seed<N>" (a trailing '/' allowed), kNoSeed otherwise.
+int seedOfRunDir(std::string dir) {
+  while (!dir.empty() && dir.back() == '/') dir.pop_back();
+  const std::string name = fs::path(dir).filename().string();
+  if (name.size() <= 4 || name.compare(0, 4, "seed") != 0 || name.size() > 13) return kNoSeed;
+  const std::string digits = name.substr(4);
+  if (digits.find_first_not_of("0123456789") != std::string::npos) return kNoSeed;
+  return std::stoi(digits);
+}
 
 nlohmann::json parseFile(const std::string& path) {
   std::ifstream in(path);
@@ -66,12 +75,8 @@ std::vector<CompareRun> fromSuite(const std::string& path) {
     const std::string stem = fs::path(e["file"].get<std::string>()).stem().string();
     r.group = r.label = r.results.is_object() ? r.results.value("scenario", stem) : stem;
     // A run without results.json: its seed from a Monte-Carlo run folder's name (".../seed<N>").
-    static const std::regex seed_dir(R"(seed(\d+)/?$)");
-    std::smatch m;
-    const std::string run_dir = e.value("run_dir", "");
     if (const auto* s = jsonAt(r.results, {"seed"}); s && s->is_number_integer()) r.seed = s->get<int>();
-    else if (std::regex_search(run_dir, m, seed_dir)) r.seed = std::stoi(m[1].str());
-    else r.seed = kNoSeed;
+    else r.seed = seedOfRunDir(e.value("run_dir", ""));
     out.push_back(r);
   }
   return out;

@@ -1,7 +1,6 @@
 #include "scenarios/report/sweep_slurm.hpp"
 
 #include <cstdio>
-#include <regex>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -44,9 +43,29 @@ std::string shellQuote(const std::string& w) {
 }
 
 void validateSlurmTime(const std::string& t) {
-  static const std::regex ok(R"(^(\d+-)?\d{1,2}(:\d{2}){0,2}$|^\d+$)");
-  if (!std::regex_match(t, ok))
-    throw InputError("sweep --time '" + t + "': expected HH:MM:SS, MM:SS, D-HH:MM:SS or minutes");
+  const auto digits = [](const std::string& s, std::size_t lo, std::size_t hi) {
+    return s.size() >= lo && s.size() <= hi && s.find_first_not_of("0123456789") == std::string::npos;
+  };
+  bool ok = digits(t, 1, 9);  // minutes
+  if (!ok) {
+    // [D-]H[H][:MM[:SS]]: an optional day count, then 1-3 colon-separated fields.
+    std::string rest = t;
+    const auto dash = rest.find('-');
+    if (dash != std::string::npos) {
+      ok = digits(rest.substr(0, dash), 1, 9);
+      rest = rest.substr(dash + 1);
+    } else {
+      ok = true;
+    }
+    std::vector<std::string> fields;
+    std::size_t from = 0;
+    for (std::size_t colon; (colon = rest.find(':', from)) != std::string::npos; from = colon + 1)
+      fields.push_back(rest.substr(from, colon - from));
+    fields.push_back(rest.substr(from));
+    ok = ok && fields.size() <= 3 && digits(fields[0], 1, 2) && (fields.size() > 1 || dash != std::string::npos);
+    for (std::size_t k = 1; ok && k < fields.size(); ++k) ok = digits(fields[k], 2, 2);
+  }
+  if (!ok) throw InputError("sweep --time '" + t + "': expected HH:MM:SS, MM:SS, D-HH:MM:SS or minutes");
 }
 
 std::string arrayScript(const SlurmJob& job, const SlurmOptions& o) {
