@@ -13,7 +13,7 @@
 
 #include "estimator/factors/imu_factor.hpp"
 #include "estimator/factors/marginalization.hpp"
-#include "estimator/runtime/memory_policy.hpp"
+#include "bench/bench_main.hpp"
 
 namespace {
 
@@ -101,11 +101,4 @@ BENCHMARK(BM_MarginalizeOldestFrame)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  gf::keepFreedMemoryInProcess();  // as the groundfusion CLI runs the estimator
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+GF_BENCHMARK_MAIN_WITH_MEMORY_POLICY();

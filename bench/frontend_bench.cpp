@@ -19,7 +19,7 @@
 #include "bench/office3_route.hpp"
 #include "estimator/frontend/feature_tracker.hpp"
 #include "estimator/io/dataset_reader.hpp"
-#include "estimator/runtime/memory_policy.hpp"
+#include "bench/bench_main.hpp"
 
 namespace {
 
@@ -146,11 +146,4 @@ BENCHMARK(BM_DetectCorners)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  gf::keepFreedMemoryInProcess();  // as the groundfusion CLI runs the estimator
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+GF_BENCHMARK_MAIN_WITH_MEMORY_POLICY();

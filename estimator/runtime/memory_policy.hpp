@@ -10,8 +10,8 @@ namespace gf {
 
 /// Keeps freed blocks up to 32 MB in the heap (M_MMAP_THRESHOLD) and up to 512 MB of free
 /// heap before trimming (M_TRIM_THRESHOLD). Process-wide: call it once from main(), as the
-/// groundfusion CLI does; a program that embeds the estimator should do the same (or set
-/// GLIBC_TUNABLES=glibc.malloc.mmap_threshold=33554432:glibc.malloc.trim_threshold=536870912).
+/// groundfusion CLI does; a program that embeds the estimator should do the same (or set the
+/// glibc tunables glibc.malloc.mmap_threshold and glibc.malloc.trim_threshold to these sizes).
 /// Returns false when the C library refused (not glibc): nothing changed then.
 bool keepFreedMemoryInProcess();
 

@@ -12,13 +12,17 @@
 namespace gf {
 namespace {
 
+/// Each run's compared figures, read once from its results.
+using FigureCache = std::map<const CompareRun*, std::vector<ComparedFigure>>;
+
 struct Paired {
   std::string label;
   bool gating = false;
   std::map<int, std::pair<const CompareRun*, const CompareRun*>> by_seed;
 };
 
-CompareRow numericRow(const Paired& g, const std::string& name, const std::string& better, bool check) {
+CompareRow numericRow(const Paired& g, const FigureCache& figures, const std::string& name, const std::string& better,
+                      bool check) {
   CompareRow row;
   row.group = row.label = g.label;
   row.figure = name;
@@ -28,7 +32,7 @@ CompareRow numericRow(const Paired& g, const std::string& name, const std::strin
   for (const auto& [seed, ab] : g.by_seed) {
     if (!ab.first || !ab.second) continue;
     const auto find = [&](const CompareRun* r) {
-      for (const auto& f : comparedFigures(r->results))
+      for (const auto& f : figures.at(r))
         if (f.name == name) return f.value;
       return std::nan("");
     };
@@ -105,6 +109,9 @@ CompareResult compareRuns(const std::vector<CompareRun>& a, const std::vector<Co
   };
   add(a, true);
   add(b, false);
+  FigureCache figures;
+  for (const auto* side : {&a, &b})
+    for (const auto& r : *side) figures[&r] = comparedFigures(r.results);
   for (const auto& key : order) {
     const Paired& g = groups[key];
     std::vector<int> only_a, only_b;
@@ -121,9 +128,9 @@ CompareResult compareRuns(const std::vector<CompareRun>& a, const std::vector<Co
     for (const auto& [seed, ab] : g.by_seed)
       for (const CompareRun* r : {ab.first, ab.second})
         if (r)
-          for (const auto& f : comparedFigures(r->results))
+          for (const auto& f : figures.at(r))
             if (seen.insert(f.name).second) figs.emplace_back(f.name, f);
-    for (const auto& [name, f] : figs) res.rows.push_back(numericRow(g, name, f.better, f.check));
+    for (const auto& [name, f] : figs) res.rows.push_back(numericRow(g, figures, name, f.better, f.check));
   }
   // The family: one test per distinct (scenario, paired differences) among the gating rows.
   std::map<std::pair<std::string, std::vector<double>>, std::size_t> test_of;
